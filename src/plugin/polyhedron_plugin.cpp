@@ -6,18 +6,19 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "compute.h"
 #include "fix.h"
+#include "pair.h"
 #include "lammps.h"
 #include "utils.h"
 #include "version.h"
 
-#include "atom_vec_polyhedron.h"
-#include "fix_nve_polyhedron.h"
-#include "polyhedron_set.h"
-#include "polyhedron_shape.h"
 #include "plugin_registry.h"
 #include "set_guard.h"
 #include "polyhedron_version.h"
+
+// The class declarations of every style (generated list of headers, see src/CMakeLists.txt).
+#include "polyhedron_styles.h"
 
 using namespace LAMMPS_NS;
 
@@ -38,6 +39,16 @@ template <class T> Fix *fix_creator(LAMMPS *lmp, int argc, char **argv)
   return new T(lmp, argc, argv);
 }
 
+template <class T> Compute *compute_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new T(lmp, argc, argv);
+}
+
+template <class T> Pair *pair_creator(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+
 }    // namespace
 
 extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc_ptr)
@@ -51,9 +62,15 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc_ptr
     lmp->error->all(FLERR, "plugin load polyhedronplugin.so: could not pin the library in memory "
                     "(dlopen RTLD_NODELETE failed); atom_style polyhedron would be unsafe");
 
-  if (!polyhedron::register_atom_style(lmp, "polyhedron", &atom_vec_creator<AtomVecPolyhedron>))
-    lmp->error->all(FLERR, "plugin load polyhedronplugin.so: an atom style named 'polyhedron' "
-                    "that is not from this plugin already exists");
+  // Atom styles: inserted into Atom::avec_map (not a plugin category in this LAMMPS).
+#define AtomStyle(key, Class)                                                                      \
+  if (!polyhedron::register_atom_style(lmp, #key, &atom_vec_creator<Class>))                       \
+    lmp->error->all(FLERR, "plugin load polyhedronplugin.so: an atom style named '" #key           \
+                    "' that is not from this plugin already exists");
+#define ATOM_CLASS
+#include "polyhedron_styles.h"
+#undef ATOM_CLASS
+#undef AtomStyle
 
   // set mass/density/diameter would contradict the shape table (SPEC 5, stack facts)
   polyhedron::install_set_guard(lmp);
@@ -71,14 +88,25 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc_ptr
     else plugin.creator.v1 = (lammpsplugin_factory1 *) creator;
     (*regfunc)(&plugin, lmp);
   };
-  add("command", "polyhedron/version", "polyhedron/version: POLYHEDRON plugin, LAMMPS and Kokkos versions",
-      (void *) &command_creator<PolyhedronVersion>, false);
-  add("command", "polyhedron/shape", "polyhedron/shape: bind atom types to a polyhedral shape and density",
-      (void *) &command_creator<PolyhedronShape>, false);
-  add("command", "polyhedron/set",
-      "polyhedron/set: quaternions (given or Haar-random by atom ID) and temperatures",
-      (void *) &command_creator<PolyhedronSet>, false);
-  add("fix", "nve/polyhedron",
-      "fix nve/polyhedron: velocity Verlet + NO_SQUISH rigid rotation of polyhedra",
-      (void *) &fix_creator<FixNVEPolyhedron>, true);
+  // Every other style, from its header's LAMMPS style macro.
+#define CommandStyle(key, Class) add("command", #key, #key " (POLYHEDRON)", (void *) &command_creator<Class>, false);
+#define COMMAND_CLASS
+#include "polyhedron_styles.h"
+#undef COMMAND_CLASS
+#undef CommandStyle
+#define FixStyle(key, Class) add("fix", #key, "fix " #key " (POLYHEDRON)", (void *) &fix_creator<Class>, true);
+#define FIX_CLASS
+#include "polyhedron_styles.h"
+#undef FIX_CLASS
+#undef FixStyle
+#define ComputeStyle(key, Class) add("compute", #key, "compute " #key " (POLYHEDRON)", (void *) &compute_creator<Class>, true);
+#define COMPUTE_CLASS
+#include "polyhedron_styles.h"
+#undef COMPUTE_CLASS
+#undef ComputeStyle
+#define PairStyle(key, Class) add("pair", #key, "pair_style " #key " (POLYHEDRON)", (void *) &pair_creator<Class>, false);
+#define PAIR_CLASS
+#include "polyhedron_styles.h"
+#undef PAIR_CLASS
+#undef PairStyle
 }

@@ -130,3 +130,10 @@ if(LAMMPS_WITH_MPI)
     --identical STATE --expect "^PERSIST 0\\.0003375 0\\.0003375 0\\.008405915289 3 *$"
     -- -in ${DECKS}/restart_continue.in ${VARS} -var rname continue_np2)
 endif()
+
+# One file per style or topic (pair.cmake, wall.cmake, heat.cmake, ...): deck_test() calls for its decks.
+file(GLOB _topic_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+list(SORT _topic_tests)
+foreach(f ${_topic_tests})
+  include(${f})
+endforeach()

@@ -1,0 +1,33 @@
+/* The contacts pair_style polyhedron/volume found in its last compute(), one record per particle
+   pair (compound piece pairs summed as SPEC §5 says: A_c = sum |S_kl|, c volume-weighted). fix
+   heat/polyhedron and compute polyhedron/contact read it instead of computing the geometry again:
+     auto *cl = (polyhedron::ContactList *) force->pair->extract("polyhedron/contacts", dim);
+   Valid only when cl->step == update->ntimestep. Plain data: no LAMMPS types. */
+#ifndef POLYHEDRON_CONTACT_LIST_H
+#define POLYHEDRON_CONTACT_LIST_H
+
+namespace polyhedron {
+
+struct ContactRecord {
+  int i, j;              // local atom indices: i owned, j owned or ghost (the neighbour-list order)
+  double volume;         // overlap volume V (summed over piece pairs)
+  double area;           // contact area A_c = |S| (sum of |S_kl| over piece pairs)
+  double surface_area;   // scalar area of the surface inside the other body (both sides averaged)
+  double normal[3];      // unit normal from i to j
+  double dc[3];          // overlap centroid relative to x_i (world axes)
+  double force[3];       // total contact force on j exerted by i
+};
+
+struct ContactList {
+  long long step = -1;   // update->ntimestep of the compute() that filled it
+  int n = 0;
+  // 1: every contact once over all ranks (j may be a ghost: anything added to j must be reverse-
+  //    communicated); 0 (newton_pair off): a contact with a ghost j is listed by both ranks, each
+  //    updating only its own atom
+  int newton = 1;
+  ContactRecord *rec = nullptr;
+};
+
+}    // namespace polyhedron
+
+#endif
