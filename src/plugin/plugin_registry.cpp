@@ -2,18 +2,19 @@
 
 #include "atom.h"
 #include "lammps.h"
+#include "output.h"
 
 #include <dlfcn.h>
 
 namespace polyhedron {
 
-bool register_atom_style(LAMMPS_NS::LAMMPS *lmp, const std::string &name, AtomVecFactory factory)
+namespace {
+// Insert name -> factory unless a style of that name exists that is not from a polyhedron plugin
+// (a built-in style, or ours loaded from another path is fine to refresh).
+template <class Map, class Factory> bool insert_style(Map *map, const std::string &name, Factory factory)
 {
-  auto *map = lmp->atom->avec_map;
   auto it = map->find(name);
   if (it != map->end() && it->second != factory) {
-    // Same name but another function: either a built-in style or an earlier copy of this plugin
-    // loaded from another path. Only replace an entry that also comes from a polyhedron plugin.
     Dl_info info{};
     if (dladdr(reinterpret_cast<void *>(it->second), &info) && info.dli_fname &&
         std::string(info.dli_fname).find("polyhedronplugin") == std::string::npos)
@@ -21,6 +22,17 @@ bool register_atom_style(LAMMPS_NS::LAMMPS *lmp, const std::string &name, AtomVe
   }
   (*map)[name] = factory;
   return true;
+}
+}    // namespace
+
+bool register_atom_style(LAMMPS_NS::LAMMPS *lmp, const std::string &name, AtomVecFactory factory)
+{
+  return insert_style(lmp->atom->avec_map, name, factory);
+}
+
+bool register_dump_style(LAMMPS_NS::LAMMPS *lmp, const std::string &name, DumpFactory factory)
+{
+  return insert_style(lmp->output->dump_map, name, factory);
 }
 
 std::string this_library_path()

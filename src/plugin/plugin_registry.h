@@ -10,6 +10,7 @@
 namespace LAMMPS_NS {
 class LAMMPS;
 class AtomVec;
+class Dump;
 }    // namespace LAMMPS_NS
 
 namespace polyhedron {
@@ -19,6 +20,10 @@ using AtomVecFactory = LAMMPS_NS::AtomVec *(*) (LAMMPS_NS::LAMMPS *);
 // Insert (or refresh) an atom style in this LAMMPS instance's Atom::avec_map.
 // Returns false when a style of that name that is not ours already exists (it is then left alone).
 bool register_atom_style(LAMMPS_NS::LAMMPS *lmp, const std::string &name, AtomVecFactory factory);
+
+// The same for dump styles (Output::dump_map; not a plugin category in LAMMPS 29Sep2021 either).
+using DumpFactory = LAMMPS_NS::Dump *(*) (LAMMPS_NS::LAMMPS *, int, char **);
+bool register_dump_style(LAMMPS_NS::LAMMPS *lmp, const std::string &name, DumpFactory factory);
 
 // Keep this shared object mapped for the life of the process (dlopen RTLD_NODELETE on ourselves):
 // `clear` dlclose()s plugins while atom-style objects created from our code may still be referenced.

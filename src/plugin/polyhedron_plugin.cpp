@@ -7,6 +7,7 @@
 #include "comm.h"
 #include "error.h"
 #include "compute.h"
+#include "dump.h"
 #include "fix.h"
 #include "pair.h"
 #include "lammps.h"
@@ -44,6 +45,11 @@ template <class T> Compute *compute_creator(LAMMPS *lmp, int argc, char **argv)
   return new T(lmp, argc, argv);
 }
 
+template <class T> Dump *dump_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new T(lmp, argc, argv);
+}
+
 template <class T> Pair *pair_creator(LAMMPS *lmp)
 {
   return new T(lmp);
@@ -71,6 +77,14 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc_ptr
 #include "polyhedron_styles.h"
 #undef ATOM_CLASS
 #undef AtomStyle
+#define DumpStyle(key, Class)                                                                      \
+  if (!polyhedron::register_dump_style(lmp, #key, &dump_creator<Class>))                           \
+    lmp->error->all(FLERR, "plugin load polyhedronplugin.so: a dump style named '" #key            \
+                    "' that is not from this plugin already exists");
+#define DUMP_CLASS
+#include "polyhedron_styles.h"
+#undef DUMP_CLASS
+#undef DumpStyle
 
   // set mass/density/diameter would contradict the shape table (SPEC 5, stack facts)
   polyhedron::install_set_guard(lmp);
