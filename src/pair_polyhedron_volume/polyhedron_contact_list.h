@@ -12,7 +12,7 @@ struct ContactRecord {
   int i, j;              // local atom indices: i owned, j owned or ghost (the neighbour-list order)
   double volume;         // overlap volume V (summed over piece pairs)
   double area;           // contact area A_c = |S| (sum of |S_kl| over piece pairs)
-  double surface_area;   // scalar area of the surface inside the other body (both sides averaged)
+  double surface_area;   // scalar area of dA inside B, A = the lower-tag body (summed over piece pairs)
   double normal[3];      // unit normal from i to j
   double dc[3];          // overlap centroid relative to x_i (world axes)
   double force[3];       // total contact force on j exerted by i

@@ -140,4 +140,23 @@ PCORE_FN Contact overlap_shape_halfspace(const Shape& A, const Pose& pa, Vec3 m,
   return contact_sum(pc, n);
 }
 
+// Volume of the part of a shape below the plane: V(P ∩ {m.x <= h}) (m unit, world), any kind
+// (compound: sum over pieces; sphere: exact cap). 0 / the shape's volume when the bounding sphere lies
+// entirely above / below the plane, so sums of slabs telescope to exactly shape.volume.
+PCORE_FN double overlap_volume_below(const Shape& A, const Pose& pa, Vec3 m, double h) {
+  const double s = dot(m, pa.x);
+  if (h <= s - A.radius) return 0.0;
+  if (h >= s + A.radius) return A.volume;
+  if (A.kind == SHAPE_SPHERE) return overlap_sphere_halfspace(A.sphere_radius, pa.x, m, h).volume;
+  double v = 0.0;
+  for (int k = 0; k < A.npieces; ++k) v += overlap_volume_halfspace(A.piece[k], pa, m, h);
+  return v;
+}
+
+// Volume of a shape inside the slab {lo <= m.x < hi}: V(P ∩ {m.x <= hi}) - V(P ∩ {m.x <= lo}).
+PCORE_FN double overlap_volume_slab(const Shape& A, const Pose& pa, Vec3 m, double lo, double hi) {
+  if (!(hi > lo)) return 0.0;
+  return overlap_volume_below(A, pa, m, hi) - overlap_volume_below(A, pa, m, lo);
+}
+
 }  // namespace pcore

@@ -54,4 +54,15 @@ PCORE_FN Contact contact_rotate(const Contact& in, const Mat3& r) {
   return c;
 }
 
+// Contact angle of SPEC §5 "Statistics": the angle in degrees, in [0, 90], between the axis `up`
+// (unit) and d = c - x (overlap centroid relative to one particle's centroid):
+// arccos(|up.d| / |d|). 0 when d = 0 (nothing is NaN).
+PCORE_FN double contact_angle_deg(const Vec3& d, const Vec3& up) {
+  const double len = std::sqrt(dot(d, d));
+  if (!(len > 0.0)) return 0.0;
+  double c = std::fabs(dot(d, up)) / len;
+  if (c > 1.0) c = 1.0;
+  return std::acos(c) * (180.0 / 3.14159265358979323846);
+}
+
 }  // namespace pcore

@@ -29,6 +29,14 @@ PCORE_FN double damping_ratio(double e) {
 // k_t / k_eff from Poisson's ratio: 2(1 - nu)/(2 - nu) (SPEC §1.3 default).
 PCORE_FN double tangential_ratio_from_poisson(double nu) { return 2.0 * (1.0 - nu) / (2.0 - nu); }
 
+// Poisson's ratio of Table 1, behind the default k_t / k_eff of the pair style and the walls.
+constexpr double kDefaultPoisson = 0.32;
+
+// Time-step check of SPEC §5: omega = sqrt(2 k_max / m_min); warn above 0.2/omega, error above 2/omega.
+PCORE_FN double contact_omega(double kmax, double mmin) { return std::sqrt(2.0 * kmax / mmin); }
+constexpr double kOmegaDtWarn = 0.2;
+constexpr double kOmegaDtError = 2.0;
+
 struct LawParams {
   double kv;        // volumetric stiffness k_v (force / length^3)
   double zeta;      // damping ratio, damping_ratio(e)

@@ -95,6 +95,13 @@ PCORE_FN void rigid_omega_body(const double* q, const double* L, const double* i
   rigid_world_to_body(q, L, lb);
   for (int k = 0; k < 3; ++k) w[k] = inertia[k] == 0.0 ? 0.0 : lb[k] / inertia[k];
 }
+// World angular velocity omega = R(q) I^-1 R(q)^T L (L world, I principal moments).
+PCORE_FN void rigid_omega_world(const double* q, const double* L, const double* inertia, double* w) {
+  double wb[3];
+  rigid_omega_body(q, L, inertia, wb);
+  rigid_body_to_world(q, wb, w);
+}
+
 PCORE_FN double rigid_kinetic_energy(const double* q, const double* L, const double* inertia) {
   double lb[3];
   rigid_world_to_body(q, L, lb);

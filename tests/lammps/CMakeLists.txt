@@ -17,6 +17,19 @@ function(deck_test name)
   set_tests_properties(${name} PROPERTIES LABELS "lammps;${T_LABELS}" ENVIRONMENT "${LMP_ENV}")
 endfunction()
 
+# bad_input_tests(PREFIX DECK "case|expected message regex" ...): one test per case that runs DECK with
+# -var case CASE and must stop with "ERROR: <regex>" (no semicolons in a regex: they split CMake lists).
+function(bad_input_tests prefix deck)
+  foreach(c ${ARGN})
+    string(FIND "${c}" "|" bar)
+    string(SUBSTRING "${c}" 0 ${bar} name)
+    math(EXPR bar "${bar} + 1")
+    string(SUBSTRING "${c}" ${bar} -1 msg)
+    deck_test(${prefix}.${name} ARGS --fail --expect "ERROR: ${msg}" --reject "Segmentation|signal"
+      -- -in ${deck} ${VARS} -var case ${name})
+  endforeach()
+endfunction()
+
 if(LAMMPS_KOKKOS_CUDA)
   set(BACKENDS "serial cuda")
 else()
@@ -87,14 +100,7 @@ set(BAD_CASES
   "zero_quat|polyhedron/set: quat 0 0 0 0 is not a rotation"
   "bad_seed|polyhedron/set: quat/random SEED must be a positive integer, got '-5'"
   "set_keyword|polyhedron/set: unknown keyword 'omega'")
-foreach(c ${BAD_CASES})
-  string(FIND "${c}" "|" bar)
-  string(SUBSTRING "${c}" 0 ${bar} name)
-  math(EXPR bar "${bar} + 1")
-  string(SUBSTRING "${c}" ${bar} -1 msg)
-  deck_test(lammps.bad_input.${name} ARGS --fail --expect "ERROR: ${msg}" --reject "Segmentation|signal"
-    -- -in ${DECKS}/bad_input_shapes.in ${VARS} -var case ${name})
-endforeach()
+bad_input_tests(lammps.bad_input ${DECKS}/bad_input_shapes.in ${BAD_CASES})
 
 if(LAMMPS_KOKKOS_CUDA)
   # one GPU; the PE of lj/cut/kk on the device equals the CPU lj/cut's to 1e-12
