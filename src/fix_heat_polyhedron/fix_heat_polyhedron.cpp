@@ -81,6 +81,30 @@ FixHeatPolyhedron::FixHeatPolyhedron(LAMMPS *lmp, int narg, char **arg) :
       if (!(v >= 0.0)) error->all(FLERR, "{}: {} must be >= 0, got {}", cmd, kw, arg[iarg + 1]);
       (kw == "alpha" ? alpha : alpha_wall) = v;
       iarg += 2;
+    } else if (kw == "alpha/pair") {
+      // per pair of types; applied over 'alpha' whatever the keyword order
+      need(iarg, 3, "two atom types (ranges allowed) and a value");
+      PairAlpha pa;
+      utils::bounds(FLERR, arg[iarg + 1], 1, ntypes, pa.ilo, pa.ihi, error);
+      utils::bounds(FLERR, arg[iarg + 2], 1, ntypes, pa.jlo, pa.jhi, error);
+      if (pa.ilo > pa.ihi || pa.jlo > pa.jhi)
+        error->all(FLERR, "{}: alpha/pair types '{} {}' are not valid ranges within 1-{}", cmd,
+                   arg[iarg + 1], arg[iarg + 2], ntypes);
+      pa.value = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      if (!(pa.value >= 0.0))
+        error->all(FLERR, "{}: alpha/pair value must be >= 0, got {}", cmd, arg[iarg + 3]);
+      pair_alpha_input.push_back(pa);
+      iarg += 4;
+    } else if (kw == "alpha_wall/type") {
+      need(iarg, ntypes, fmt::format("one value per atom type ({})", ntypes).c_str());
+      alpha_wall_type.assign(ntypes + 1, 0.0);
+      for (int t = 1; t <= ntypes; t++) {
+        alpha_wall_type[t] = utils::numeric(FLERR, arg[iarg + t], false, lmp);
+        if (!(alpha_wall_type[t] >= 0.0))
+          error->all(FLERR, "{}: alpha_wall/type value for type {} must be >= 0, got {}", cmd, t,
+                     arg[iarg + t]);
+      }
+      iarg += 1 + ntypes;
     } else if (kw == "plate") {
       need(iarg, 3, "a side (xlo xhi ylo yhi zlo zhi), a position and a temperature");
       const std::string side = arg[iarg + 1];
@@ -155,6 +179,12 @@ FixHeatPolyhedron::FixHeatPolyhedron(LAMMPS *lmp, int narg, char **arg) :
   if (lambda_all < 0.0) error->all(FLERR, "{}: missing 'lambda LAMBDA' (or 'lambda/type ...')", cmd);
   if (alpha < 0.0) error->all(FLERR, "{}: missing 'alpha ALPHA'", cmd);
   if (alpha_wall < 0.0) alpha_wall = alpha;
+  alpha_pair.assign((ntypes + 1) * (ntypes + 1), alpha);
+  for (const PairAlpha &pa : pair_alpha_input)
+    for (int i = pa.ilo; i <= pa.ihi; i++)
+      for (int j = pa.jlo; j <= pa.jhi; j++)
+        alpha_pair[i * (ntypes + 1) + j] = alpha_pair[j * (ntypes + 1) + i] = pa.value;
+  if (alpha_wall_type.empty()) alpha_wall_type.assign(ntypes + 1, alpha_wall);
   if (steady && !frozen)
     error->all(FLERR, "{}: steady needs a frozen packing: add 'frozen DT_TH'", cmd);
 
@@ -249,7 +279,7 @@ double FixHeatPolyhedron::conductance(int itype, int jtype, double area) const
 {
   const double li = lambda_of(itype), lj = lambda_of(jtype);
   const double lij = (li == lj) ? li : pcore::harmonic_mean(li, lj);
-  return pcore::contact_conductance(alpha, lij, area);
+  return pcore::contact_conductance(alpha_pair[itype * (atom->ntypes + 1) + jtype], lij, area);
 }
 
 double FixHeatPolyhedron::heat_capacity(int i) const
@@ -478,7 +508,7 @@ void FixHeatPolyhedron::build_plate_links()
       const int n = pcore::overlap_pieces_halfspace(*s, pose, pl.m, pl.h, pc, pcore::kMaxPieces);
       double area = 0.0;    // section area A_w (sum over pieces)
       for (int k = 0; k < n; k++) area += pc[k].c.contact_area;
-      const double h = pcore::contact_conductance(alpha_wall, lambda_of(type[i]), area);
+      const double h = pcore::contact_conductance(alpha_wall_type[type[i]], lambda_of(type[i]), area);
       if (h > 0.0) plinks.push_back({i, p, h});
     }
   }

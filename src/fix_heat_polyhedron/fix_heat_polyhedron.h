@@ -77,6 +77,13 @@ class FixHeatPolyhedron : public Fix {
   class AtomVecPolyhedron *avec;
   class NeighList *list;
   double alpha, alpha_wall;
+  struct PairAlpha {
+    int ilo, ihi, jlo, jhi;
+    double value;
+  };
+  std::vector<PairAlpha> pair_alpha_input;    // alpha/pair keywords, in order
+  std::vector<double> alpha_pair;             // [i*(ntypes+1)+j] particle-particle alpha
+  std::vector<double> alpha_wall_type;        // [type] particle-plate alpha
   double cp_all, lambda_all;
   std::vector<double> cp_type, lambda_type;    // per type (index 1..ntypes), empty = uniform
   std::vector<Plate> plates;

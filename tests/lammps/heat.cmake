@@ -111,3 +111,6 @@ foreach(src own pair)
   deck_test(lammps.heat.compound_crossp_${src} ARGS --expect "^COMPOUND_H_OK" --expect "^COMPOUND_DECAY_OK"
     -- -in ${DECKS}/heat_compound.in ${VARS} -var src ${src})
 endforeach()
+
+# alpha/pair overrides alpha for one pair of types; other pairs keep the global alpha
+deck_test(lammps.heat.alpha_pair ARGS --expect "^ALPHA_PAIR_OK$" -- -in ${DECKS}/heat_alpha_pair.in ${VARS})

@@ -51,3 +51,6 @@ set(PAIR_BAD_CASES
   "no_ghost_velocity|pair_style polyhedron/volume: ghost atoms need velocities and angular momenta. add 'comm_modify vel yes'"
   "timestep_too_large|pair_style polyhedron/volume: timestep 0\\.001 exceeds the stability limit 2/omega = 0\\.000345433")
 bad_input_tests(lammps.pair_bad_input ${DECKS}/pair_bad_input.in ${PAIR_BAD_CASES})
+
+# pair + wall statics: a column of cubes on the floor, V_k = k m g / k_v (SPEC 5)
+deck_test(lammps.pair_column_statics ARGS --expect "^COLUMN_OK$" -- -in ${DECKS}/pair_column.in ${VARS})
