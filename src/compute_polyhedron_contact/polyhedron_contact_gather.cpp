@@ -78,7 +78,10 @@ void PolyhedronContactGather::init(Compute *owner, int instance, int groupbit)
     if (s) rmax = std::max(rmax, s->radius);
   }
   const double cut = 2.0 * rmax + neighbor->skin;
-  const double cutghost = std::max(neighbor->cutneighmax, comm->cutghostuser);
+  // neighbor->cutneighmax is not set yet when computes are initialised (it is after Modify::init);
+  // the pair style's cutoff is (Force::init runs first), as fix heat/polyhedron reads it too
+  const double cutghost =
+      std::max(comm->cutghostuser, force->pair ? force->pair->cutforce + neighbor->skin : 0.0);
   if (cut > cutghost)
     error->all(FLERR, "{}: contact search distance {} (2 x largest bounding radius + skin) exceeds "
                "the ghost atom cutoff {}; add 'comm_modify cutoff {}' (or define pair_style "
