@@ -22,7 +22,10 @@ MELT="$DEPS/src/lammps/examples/melt"
 (cd "$MELT" && LD_LIBRARY_PATH="$DEPS/install/lib" "$DEPS/install/bin/lmp" -k on g 1 -sf kk \
    -in in.melt -log none 2>&1) | tee "$LOGS/melt-kk-gpu.txt"
 rc=0
+# The /kk styles (*_kokkos.cpp) include Kokkos with the CUDA backend: the plugin is compiled with
+# Kokkos's (patched) nvcc_wrapper, as LAMMPS was (src/CMakeLists.txt stops otherwise).
 cmake -S "$REPO" -B "$REPO/build/polyhedron" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_COMPILER="$DEPS/src/lammps/lib/kokkos/bin/nvcc_wrapper" \
   -DPOLYHEDRON_DEPS_DIR="$DEPS" -DPOLYHEDRON_WITH_CGAL=OFF -DPOLYHEDRON_WITH_BENCH=OFF \
   -DPOLYHEDRON_REQUIRE_GTEST=OFF > "$LOGS/configure.txt" 2>&1 || { tail -30 "$LOGS/configure.txt"; rc=1; }
 if [[ $rc -eq 0 ]]; then

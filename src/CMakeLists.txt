@@ -17,6 +17,12 @@ if(EXISTS "${LAMMPS_BUILD_DIR}/CMakeCache.txt")
   if(_mpi MATCHES "=(OFF|off|0|FALSE|false|no)$")
     set(LAMMPS_WITH_MPI OFF CACHE INTERNAL "")
   endif()
+  file(STRINGS "${LAMMPS_BUILD_DIR}/CMakeCache.txt" _pkgkk REGEX "^PKG_KOKKOS:BOOL=")
+  if(_pkgkk MATCHES "=(ON|on|1|TRUE|true|yes)$")
+    set(LAMMPS_PKG_KOKKOS ON CACHE INTERNAL "")
+  else()
+    set(LAMMPS_PKG_KOKKOS OFF CACHE INTERNAL "")
+  endif()
   file(STRINGS "${LAMMPS_BUILD_DIR}/CMakeCache.txt" _cuda REGEX "^Kokkos_ENABLE_CUDA:BOOL=")
   if(_cuda MATCHES "=(ON|on|1|TRUE|true|yes)$")
     set(LAMMPS_KOKKOS_CUDA ON CACHE INTERNAL "")
@@ -56,15 +62,70 @@ endif()
 # shape_polyhedron/, which every style needs), e.g. to keep a half-written style out of a build.
 set(POLYHEDRON_ONLY_STYLES "" CACHE STRING "Style folders under src/ to build (empty: all)")
 file(GLOB POLYHEDRON_PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
-list(FILTER POLYHEDRON_PLUGIN_SOURCES EXCLUDE REGEX "/polyhedron_core/|_kokkos\\.cpp$")
+list(FILTER POLYHEDRON_PLUGIN_SOURCES EXCLUDE REGEX "/polyhedron_core/")
 file(GLOB _style_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.h)
-list(FILTER _style_headers EXCLUDE REGEX "/polyhedron_core/|_kokkos\\.h$")
+list(FILTER _style_headers EXCLUDE REGEX "/polyhedron_core/")
+# >>> Kokkos styles (issue #6): *_kokkos.cpp/.h (the /kk styles) are built when LAMMPS has KOKKOS
+# (PKG_KOKKOS in its CMakeCache; always so for build/deps). POLYHEDRON_WITH_KOKKOS=OFF leaves them out.
+option(POLYHEDRON_WITH_KOKKOS "Build the /kk styles when LAMMPS was built with KOKKOS" ON)
+set(POLYHEDRON_KOKKOS OFF CACHE INTERNAL "")
+if(LAMMPS_PKG_KOKKOS AND POLYHEDRON_WITH_KOKKOS)
+  set(POLYHEDRON_KOKKOS ON CACHE INTERNAL "")
+  if(LAMMPS_KOKKOS_CUDA AND NOT CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper$")
+    message(FATAL_ERROR "LAMMPS was built with Kokkos CUDA: configure the plugin with "
+      "-DCMAKE_CXX_COMPILER=${LAMMPS_SOURCE_DIR}/../lib/kokkos/bin/nvcc_wrapper (as "
+      "scripts/gpu_build_and_test.sh does), or -DPOLYHEDRON_WITH_KOKKOS=OFF for a plugin without /kk styles")
+  endif()
+endif()
+if(NOT POLYHEDRON_KOKKOS)
+  list(FILTER POLYHEDRON_PLUGIN_SOURCES EXCLUDE REGEX "_kokkos\\.cpp$")
+  list(FILTER _style_headers EXCLUDE REGEX "_kokkos\\.h$")
+endif()
+# <<< Kokkos styles
 if(POLYHEDRON_ONLY_STYLES)
   set(_keep plugin atom_vec_polyhedron shape_polyhedron ${POLYHEDRON_ONLY_STYLES})
+  if(POLYHEDRON_KOKKOS)
+    list(APPEND _keep atom_vec_polyhedron_kokkos)    # every /kk style needs it
+  endif()
   list(JOIN _keep "|" _keep)
   list(FILTER POLYHEDRON_PLUGIN_SOURCES INCLUDE REGEX "/(${_keep})/[^/]*$")
   list(FILTER _style_headers INCLUDE REGEX "/(${_keep})/[^/]*$")
 endif()
+# >>> fix hdf5/polyhedron (issue #5): HDF5 for src/fix_hdf5_polyhedron only. Block added by that
+# folder's engineer; the lead may keep it here or move it into a CMake file of the folder.
+# With MPI: parallel HDF5 (Debian libhdf5-openmpi-dev, /usr/include/hdf5/openmpi); without MPI (the
+# GPU build on LAMMPS's MPI stubs): serial HDF5. No usable HDF5: the folder is left out, with a message.
+set(POLYHEDRON_HDF5_OK OFF CACHE INTERNAL "fix hdf5/polyhedron is built (tests/lammps/hdf5.cmake)")
+set(_h5_sources ${POLYHEDRON_PLUGIN_SOURCES})
+list(FILTER _h5_sources INCLUDE REGEX "/fix_hdf5_polyhedron/")
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/fix_hdf5_polyhedron" AND _h5_sources)
+  if(LAMMPS_WITH_MPI)
+    set(HDF5_PREFER_PARALLEL TRUE)
+    if(NOT HDF5_ROOT AND NOT DEFINED ENV{HDF5_ROOT} AND EXISTS "/usr/bin/h5pcc.openmpi")
+      set(HDF5_C_COMPILER_EXECUTABLE "/usr/bin/h5pcc.openmpi" CACHE FILEPATH "")
+    endif()
+  endif()
+  find_package(HDF5 COMPONENTS C)
+  if(HDF5_FOUND AND LAMMPS_WITH_MPI AND NOT HDF5_IS_PARALLEL)
+    message(STATUS "fix hdf5/polyhedron: skipped: LAMMPS uses MPI but the HDF5 found is serial "
+                   "(install libhdf5-openmpi-dev or set HDF5_ROOT to a parallel HDF5)")
+  elseif(HDF5_FOUND AND NOT LAMMPS_WITH_MPI AND HDF5_IS_PARALLEL)
+    message(STATUS "fix hdf5/polyhedron: skipped: LAMMPS uses the MPI stubs but the HDF5 found is "
+                   "parallel (install libhdf5-dev or set HDF5_ROOT to a serial HDF5)")
+  elseif(HDF5_FOUND)
+    set(POLYHEDRON_HDF5_OK ON CACHE INTERNAL "")
+    message(STATUS "fix hdf5/polyhedron: HDF5 ${HDF5_VERSION} (parallel: ${HDF5_IS_PARALLEL}) "
+                   "${HDF5_C_INCLUDE_DIRS}")
+  else()
+    message(STATUS "fix hdf5/polyhedron: skipped: no HDF5 found (libhdf5-openmpi-dev with MPI, "
+                   "libhdf5-dev without)")
+  endif()
+  if(NOT POLYHEDRON_HDF5_OK)
+    list(FILTER POLYHEDRON_PLUGIN_SOURCES EXCLUDE REGEX "/fix_hdf5_polyhedron/")
+    list(FILTER _style_headers EXCLUDE REGEX "/fix_hdf5_polyhedron/")
+  endif()
+endif()
+# <<< fix hdf5/polyhedron
 list(SORT _style_headers)
 set(POLYHEDRON_STYLE_DIRS)
 foreach(h ${_style_headers})
@@ -103,3 +164,29 @@ target_compile_definitions(polyhedronplugin PRIVATE LAMMPS_SMALLBIG LAMMPS_EXCEP
   POLYHEDRON_VERSION="${PROJECT_VERSION}" POLYHEDRON_GIT="${POLYHEDRON_GIT}" ${POLYHEDRON_KOKKOS_DEFS})
 target_link_libraries(polyhedronplugin PRIVATE polyhedron_core ${POLYHEDRON_MPI} ${LAMMPS_LIBRARY} ${CMAKE_DL_LIBS})
 install(TARGETS polyhedronplugin LIBRARY DESTINATION lib)
+# >>> Kokkos styles (issue #6): the Kokkos that LAMMPS installed (its CMake package carries the
+# backend flags: -fopenmp for OpenMP; for CUDA the nvcc flags, hence nvcc_wrapper as the compiler)
+# and LAMMPS's KOKKOS package headers. Without an installed Kokkos package: the source-tree headers
+# above plus the backend flag.
+if(POLYHEDRON_KOKKOS)
+  find_package(Kokkos CONFIG QUIET PATHS "${LAMMPS_INSTALL_DIR}/lib/cmake/Kokkos"
+               "${LAMMPS_INSTALL_DIR}/lib64/cmake/Kokkos" NO_DEFAULT_PATH)
+  if(Kokkos_FOUND)
+    target_link_libraries(polyhedronplugin PRIVATE Kokkos::kokkos)
+    message(STATUS "POLYHEDRON /kk styles: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}")
+  else()
+    find_package(OpenMP REQUIRED COMPONENTS CXX)
+    target_link_libraries(polyhedronplugin PRIVATE OpenMP::OpenMP_CXX)
+    message(STATUS "POLYHEDRON /kk styles: no installed Kokkos package, using LAMMPS's lib/kokkos headers + OpenMP")
+  endif()
+  target_include_directories(polyhedronplugin PRIVATE ${LAMMPS_SOURCE_DIR}/KOKKOS)
+  target_compile_definitions(polyhedronplugin PRIVATE POLYHEDRON_HAVE_KOKKOS_STYLES)
+endif()
+# <<< Kokkos styles
+# >>> fix hdf5/polyhedron (issue #5): link HDF5 (found above)
+if(POLYHEDRON_HDF5_OK)
+  target_include_directories(polyhedronplugin PRIVATE ${HDF5_C_INCLUDE_DIRS})
+  target_compile_definitions(polyhedronplugin PRIVATE ${HDF5_C_DEFINITIONS})
+  target_link_libraries(polyhedronplugin PRIVATE ${HDF5_C_LIBRARIES})
+endif()
+# <<< fix hdf5/polyhedron

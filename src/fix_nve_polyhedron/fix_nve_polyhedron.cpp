@@ -92,17 +92,6 @@ void FixNVEPolyhedron::check_atoms()
                "and inertia come from polyhedron/shape: give the density there instead", tall[1]);
 }
 
-// Half kick of atom i: v += dt/2 f/m, L += dt/2 torque (world frame).
-static inline void half_kick(double dtf, double rmass, double *v, const double *f, double *angmom,
-                             const double *torque)
-{
-  const double dtfm = dtf / rmass;
-  for (int k = 0; k < 3; k++) {
-    v[k] += dtfm * f[k];
-    angmom[k] += dtf * torque[k];
-  }
-}
-
 void FixNVEPolyhedron::initial_integrate(int /*vflag*/)
 {
   double **x = atom->x, **v = atom->v, **f = atom->f;
@@ -114,10 +103,8 @@ void FixNVEPolyhedron::initial_integrate(int /*vflag*/)
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    half_kick(dtf, rmass[i], v[i], f[i], angmom[i], torque[i]);
-    x[i][0] += dtv * v[i][0];
-    x[i][1] += dtv * v[i][1];
-    x[i][2] += dtv * v[i][2];
+    pcore::rigid_half_kick(dtf, rmass[i], v[i], f[i], angmom[i], torque[i]);
+    pcore::rigid_drift(dtv, x[i], v[i]);
     pcore::rigid_free_rotate(quat[i], angmom[i], &inertia[3 * type[i]], dtv);
   }
 }
@@ -131,7 +118,7 @@ void FixNVEPolyhedron::final_integrate()
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
 
   for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) half_kick(dtf, rmass[i], v[i], f[i], angmom[i], torque[i]);
+    if (mask[i] & groupbit) pcore::rigid_half_kick(dtf, rmass[i], v[i], f[i], angmom[i], torque[i]);
 }
 
 void FixNVEPolyhedron::reset_dt()

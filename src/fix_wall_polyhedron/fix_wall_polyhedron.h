@@ -77,7 +77,8 @@ class FixWallPolyhedron : public Fix {
 
   void resolve_walls();
   void check_atoms_and_dt();
-  void wall_forces(int history_update);
+  // the force loop; fix wall/polyhedron/kk (fix_wall_polyhedron_kokkos/) runs it on the device
+  virtual void wall_forces(int history_update);
 };
 
 }    // namespace LAMMPS_NS

@@ -87,8 +87,10 @@ PairPolyhedronVolume::~PairPolyhedronVolume()
 {
   if (copymode) return;
   delete[] svector;
-  if (!fix_history) modify->delete_fix(DUMMY_ID);
-  else modify->delete_fix(HISTORY_ID);
+  // the fix may be gone already: plugin unload deletes the instances of the plugin's fix styles
+  // (the /kk history fix is one) before it replaces the pair style
+  const char *id = fix_history ? HISTORY_ID : DUMMY_ID;
+  if (modify->find_fix(id) >= 0) modify->delete_fix(id);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -209,9 +211,7 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
       const pcore::LawParams &law = law_params[itype][jtype];
 
       for (int s = 0; s < P * P; s++) used[s] = false;
-      pcore::Vec3 fb{0.0, 0.0, 0.0}, ta{0.0, 0.0, 0.0}, tb{0.0, 0.0, 0.0};
-      pcore::Vec3 sarea{0.0, 0.0, 0.0}, cm{0.0, 0.0, 0.0};
-      double evdwl = 0.0, vol = 0.0, area = 0.0, surf = 0.0;
+      pcore::PairSum sum = pcore::pair_sum_zero();
       for (int m = 0; m < npc; m++) {
         const pcore::Contact &c = pc[m].c;
         // slot in list orientation: (piece of list-i) * P + (piece of list-j)
@@ -223,23 +223,15 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
         const pcore::LawResult r = pcore::contact_law(c, bodies, law, dt_law, hl);
         if (update_history)
           for (int k = 0; k < H; k++) h[k] = sgn * hl[k];
-        fb += r.force_b;
-        ta += r.torque_a;
-        tb += r.torque_b;
-        evdwl += r.energy;
-        vol += c.volume;
-        area += c.contact_area;
-        surf += c.surface_area;
-        sarea += c.area_vector;
-        cm += c.centroid * c.volume;
+        pcore::pair_sum_add(sum, c, r);
       }
       if (update_history)
         for (int s = 0; s < P * P; s++)
           if (!used[s]) memset(&hist[H * s], 0, sizeof(double) * H);
 
       // forces and torques in list orientation
-      const pcore::Vec3 fj = swap ? fb * -1.0 : fb;
-      const pcore::Vec3 ti = swap ? tb : ta, tj = swap ? ta : tb;
+      const pcore::Vec3 fj = swap ? sum.force_b * -1.0 : sum.force_b;
+      const pcore::Vec3 ti = swap ? sum.torque_b : sum.torque_a, tj = swap ? sum.torque_a : sum.torque_b;
       f[i][0] -= fj.x;
       f[i][1] -= fj.y;
       f[i][2] -= fj.z;
@@ -255,19 +247,18 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
         torque[j][2] += tj.z;
       }
       if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, -fj.x, -fj.y, -fj.z, delx, dely, delz);
+        ev_tally_xyz(i, j, nlocal, newton_pair, sum.energy, 0.0, -fj.x, -fj.y, -fj.z, delx, dely, delz);
 
       // one record per particle pair: i -> j normal, centroid relative to x_i
       polyhedron::ContactRecord rec;
       rec.i = i;
       rec.j = j;
-      rec.volume = vol;
-      rec.area = area;
-      rec.surface_area = surf;
-      const pcore::Vec3 s_ij = swap ? sarea * -1.0 : sarea;
-      const double sn = pcore::norm(s_ij);
-      const pcore::Vec3 nrm = sn > 0.0 ? s_ij * (1.0 / sn) : pcore::Vec3{0.0, 0.0, 0.0};
-      const pcore::Vec3 dc = cm * (1.0 / vol) + (pa.x - v3(x[i]));
+      rec.volume = sum.volume;
+      rec.area = sum.area;
+      rec.surface_area = sum.surface_area;
+      const pcore::Vec3 nab = pcore::pair_sum_normal(sum);
+      const pcore::Vec3 nrm = swap ? nab * -1.0 : nab;
+      const pcore::Vec3 dc = pcore::pair_sum_centroid(sum) + (pa.x - v3(x[i]));
       rec.normal[0] = nrm.x;
       rec.normal[1] = nrm.y;
       rec.normal[2] = nrm.z;
@@ -432,7 +423,7 @@ void PairPolyhedronVolume::init_style()
 
   if (fix_history == nullptr) {
     fix_history = (FixNeighHistory *) modify->replace_fix(
-        DUMMY_ID, fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, dnum), 1);
+        DUMMY_ID, fmt::format("{} all {} {}", HISTORY_ID, history_fix_style(), dnum), 1);
     fix_history->pair = this;
   }
   const int ifix = modify->find_fix(HISTORY_ID);
@@ -602,28 +593,13 @@ double PairPolyhedronVolume::single(int i, int j, int itype, int jtype, double r
   const int npc = pcore::overlap_pieces(sa, pa, sb, pb, pc, kMaxPairs);
   if (npc == 0) return 0.0;
 
-  // the pair's history record and its orientation: in i's list (list-i = i) or in j's (list-i = j)
-  const double *hist = nullptr;
-  bool hist_from_j = false;
+  bool a_is_listj = false;
+  const double *hist = single_history(i, j, a, a_is_listj);
   const int P = npiece_max;
-  for (int pass = 0; pass < 2 && !hist && fix_history; pass++) {
-    const int o = pass ? j : i, p = pass ? i : j;
-    if (o >= atom->nlocal) continue;
-    const int *jl = list->firstneigh[o];
-    for (int jj = 0; jj < list->numneigh[o]; jj++)
-      if ((jl[jj] & NEIGHMASK) == p) {
-        hist = &fix_history->firstvalue[o][dnum * jj];
-        hist_from_j = pass == 1;
-        break;
-      }
-  }
 
   const pcore::LawBodies bodies = make_bodies(a, b, pa, pb);
   const pcore::LawParams &law = law_params[itype][jtype];
 
-  // the list that holds the record has list-i = la; A = lower tag
-  const int la = hist_from_j ? j : i;
-  const bool a_is_listj = (a != la);
   pcore::Vec3 fb{0.0, 0.0, 0.0}, sarea{0.0, 0.0, 0.0};
   double eng = 0.0, vol = 0.0, area = 0.0;
   double hl[H];
@@ -651,6 +627,24 @@ double PairPolyhedronVolume::single(int i, int j, int itype, int jtype, double r
     svector[4] = s_ij.z / sn;
   }
   return eng;
+}
+
+// The pair's history record (nullptr: none) and whether body A (the lower tag, atom a) is list-j of
+// the list that holds it: in i's list (list-i = i) or in j's (list-i = j).
+const double *PairPolyhedronVolume::single_history(int i, int j, int a, bool &a_is_listj)
+{
+  a_is_listj = false;
+  for (int pass = 0; pass < 2 && fix_history; pass++) {
+    const int o = pass ? j : i, p = pass ? i : j;
+    if (o >= atom->nlocal) continue;
+    const int *jl = list->firstneigh[o];
+    for (int jj = 0; jj < list->numneigh[o]; jj++)
+      if ((jl[jj] & NEIGHMASK) == p) {
+        a_is_listj = (a != o);
+        return &fix_history->firstvalue[o][dnum * jj];
+      }
+  }
+  return nullptr;
 }
 
 /* ----------------------------------------------------------------------

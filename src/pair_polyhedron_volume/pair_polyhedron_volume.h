@@ -74,6 +74,11 @@ class PairPolyhedronVolume : public Pair {
 
   std::vector<std::vector<pcore::LawParams>> law_params;    // [itype][jtype], from init_one
 
+  // Hooks of the /kk variant (pair_polyhedron_volume_kokkos/): the style of the history fix, and
+  // where single() finds a pair's history record and in which orientation.
+  virtual const char *history_fix_style() const { return "NEIGH_HISTORY"; }
+  virtual const double *single_history(int i, int j, int a, bool &a_is_listj);
+
   void allocate();
   pcore::LawBodies make_bodies(int a, int b, const pcore::Pose &pa, const pcore::Pose &pb) const;
   void check_timestep();

@@ -31,8 +31,11 @@ class SetGuard : public Command {
                      "<types> <shape> volume V density RHO", arg[i]);
     std::unique_ptr<Command> cmd(original_set(lmp));
     cmd->command(narg, arg);
-    if (avec && avec == dynamic_cast<AtomVecPolyhedron *>(atom->avec))
+    if (avec && avec == dynamic_cast<AtomVecPolyhedron *>(atom->avec)) {
+      avec->sync_host();    // atom_style polyhedron/kk: host copy
       for (int i = 0; i < atom->nlocal; i++) avec->set_from_shape(i);
+      avec->modified_host();
+    }
   }
 };
 

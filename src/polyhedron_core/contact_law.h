@@ -156,4 +156,42 @@ PCORE_FN LawResult contact_law(const Contact& c, const LawBodies& b, const LawPa
   return r;
 }
 
+// One particle pair = the sum of its piece-pair contacts (SPEC §5 "Compounds"): forces, torques and
+// energy add; heat and statistics see V = sum V_kl, A_c = sum |S_kl|, c volume-weighted, and the normal
+// of sum S_kl. Used by the CPU and Kokkos pair styles alike.
+struct PairSum {
+  Vec3 force_b, torque_a, torque_b;
+  Vec3 area_vector;   // sum S_kl
+  Vec3 moment;        // sum V_kl (c_kl - x_A)
+  double energy, volume, area, surface_area;
+};
+
+PCORE_FN PairSum pair_sum_zero() {
+  PairSum s;
+  s.force_b = s.torque_a = s.torque_b = s.area_vector = s.moment = Vec3{0.0, 0.0, 0.0};
+  s.energy = s.volume = s.area = s.surface_area = 0.0;
+  return s;
+}
+
+PCORE_FN void pair_sum_add(PairSum& s, const Contact& c, const LawResult& r) {
+  s.force_b += r.force_b;
+  s.torque_a += r.torque_a;
+  s.torque_b += r.torque_b;
+  s.energy += r.energy;
+  s.volume += c.volume;
+  s.area += c.contact_area;
+  s.surface_area += c.surface_area;
+  s.area_vector += c.area_vector;
+  s.moment += c.centroid * c.volume;
+}
+
+// Unit normal of the summed area vector, A -> B (zero when it vanishes).
+PCORE_FN Vec3 pair_sum_normal(const PairSum& s) {
+  const double a = norm(s.area_vector);
+  return a > 0.0 ? s.area_vector * (1.0 / a) : Vec3{0.0, 0.0, 0.0};
+}
+
+// Volume-weighted centroid relative to x_A.
+PCORE_FN Vec3 pair_sum_centroid(const PairSum& s) { return s.moment * (1.0 / s.volume); }
+
 }  // namespace pcore

@@ -2,15 +2,21 @@
 //
 // Method (A's body frame): B's vertices and planes are moved into A's frame (body_to_a). Only planes
 // that meet the other body's bounding sphere are candidates (a plane with the other's sphere entirely
-// inside can neither cut the other body nor carry a face touching it). A table of sign-only
-// classifications of every vertex against the other body's candidate planes gives
+// inside can neither cut the other body nor carry a face touching it). Sign-only classification tables
+// (the signed distances are kept too: the first clip of every face reads them) give
 //   * rejection: a plane with no vertex of the other body strictly inside separates (or only touches);
 //   * per face, the planes that cut it (OR of "outside" bits of its vertices) and whether it is dead
 //     (AND of "outside" bits: all its vertices outside one plane).
+// A's vertices are classified against all of B's candidate planes (B's most separating plane first);
+// B's vertices only against the planes of A's faces that are not entirely outside one plane of B
+// (live_a): a face of A entirely outside a plane of B does not meet B, and if A ∩ B is not empty,
+// A ∩ B = A' ∩ B with A' the intersection of the half-spaces of the faces of A that meet B (4b').
 // The boundary of I is the union of A's faces clipped by B's cutting planes and B's faces clipped by
-// A's cutting planes (sign-only Sutherland-Hodgman, polygon.h), most separating plane first. V and the
-// first moment come from cones on these polygons from a local origin inside I (a vertex of I); S_A,
-// S_B, M_A and the scalar area from the same reductions.
+// A's cutting planes of live_a (sign-only Sutherland-Hodgman, polygon.h), the other body's most
+// separating plane first, then in index order (one global order). When no face of A keeps a polygon,
+// I is empty or I = B (checked against the remaining candidate planes of A). V and the first moment
+// come from cones on these polygons from a local origin inside I (a vertex of I); S_A, S_B, M_A and
+// the scalar area from the same reductions.
 //
 // Coplanar faces (SPEC §5): a pair (f of A, g of B) where every vertex of one face lies within
 // tau = 64u (r_A + r_B) of the other's plane and the normals agree to rounding (|n_f x n_g| <= 16u) is
@@ -23,6 +29,14 @@
 #include "polyhedron_core/contact.h"
 #include "polyhedron_core/polygon.h"
 #include "polyhedron_core/shape.h"
+
+// Host builds: the per-face clipping helpers are forced inline into the kernel (gcc otherwise
+// outlines them; each call costs more than their loop bodies for the small polygons of a contact).
+#if defined(__GNUC__) && !defined(__CUDACC__)
+#define PCORE_KERNEL_INLINE __attribute__((always_inline))
+#else
+#define PCORE_KERNEL_INLINE
+#endif
 
 namespace pcore {
 
@@ -64,6 +78,8 @@ struct PairFrame {
   unsigned near_a[kMaxVerts];  // bit g: |dist| <= tau
   unsigned out_b[kMaxVerts];   // bit f: B's vertex j strictly outside A's plane f
   unsigned near_b[kMaxVerts];
+  double dist_a[kMaxVerts];  // A's vertices against B's plane first_b (the first clip of A's faces)
+  double dist_b[kMaxVerts];  // B's vertices against A's plane first_a
 };
 
 // Cheap rejection only (no tables kept): bounding spheres, every plane against the other's bounding
@@ -86,17 +102,18 @@ PCORE_FN bool separated_rel(const Convex& A, const Convex& B, const Mat3& r, con
   return false;
 }
 
-// Clips polygon buf (n points) by the planes of mask, taken in the order of ord[0..nord) (most
-// separating first, so the polygon shrinks early). Returns the buffer holding the result; n is updated
-// (< 3: empty).
-PCORE_FN const Vec3* clip_by_mask(Vec3* buf, Vec3* tmp, int& n, unsigned mask, const int* ord, int nord,
-                                  const Vec3* pn, const double* pd) {
+// Clips polygon buf (n points) by the planes of mask: plane first (the most separating plane of the
+// other body, when in mask) first, so that the polygon shrinks early, then the others in index order
+// (one global order for every face, so two faces sharing an edge cut it by the same planes in the same
+// order). Returns the buffer holding the result; n is updated (< 3: empty).
+PCORE_FN PCORE_KERNEL_INLINE const Vec3* clip_by_mask(Vec3* buf, Vec3* tmp, int& n, unsigned mask, int first,
+                                                      const Vec3* pn, const double* pd) {
   Vec3* cur = buf;
   Vec3* nxt = tmp;
-  for (int k = 0; k < nord && mask && n >= 3; ++k) {
-    const int g = ord[k];
-    if (!((mask >> g) & 1u)) continue;
-    mask &= ~(1u << g);
+  int g = (first >= 0 && ((mask >> first) & 1u)) ? first : -1;
+  if (g >= 0) mask &= ~(1u << g);
+  for (; (g >= 0 || mask) && n >= 3; g = -1) {
+    if (g < 0) g = pop_lowest(mask);
     const int m = clip_polygon(cur, n, nxt, pn[g], pd[g]);
     if (m < 0) continue;  // plane does not cut the polygon left
     n = m;
@@ -107,12 +124,56 @@ PCORE_FN const Vec3* clip_by_mask(Vec3* buf, Vec3* tmp, int& n, unsigned mask, c
   return cur;
 }
 
-// Face f of X (vertex positions verts) clipped by the planes of mask; n = the count left.
-PCORE_FN const Vec3* clip_face(const Convex& X, int f, const Vec3* verts, unsigned mask, const int* ord, int nord,
-                               const Vec3* pn, const double* pd, Vec3* buf, Vec3* tmp, int& n) {
+// First clip of face f of X (vertex positions verts) by plane g, whose distances at X's vertices are
+// dg[vertex] (kept by classify): clip_polygon's rule, reading the face loop in place. Returns the
+// output count into out (0 = empty), or -1 when no vertex is strictly outside (out untouched).
+PCORE_FN PCORE_KERNEL_INLINE int clip_face_first(const Convex& X, int f, const Vec3* verts, const double* dg, Vec3* out) {
+  const int k0 = X.loop_start[f], k1 = X.loop_start[f + 1];
+  bool any_out = false, any_in = false;
+  for (int k = k0; k < k1; ++k) {
+    const double s = dg[X.loop[k]];
+    any_out |= s > 0.0;
+    any_in |= s <= 0.0;
+  }
+  if (!any_out) return -1;
+  if (!any_in) return 0;
+  int nout = 0;
+  int ip = X.loop[k1 - 1];
+  double dp = dg[ip];
+  for (int k = k0; k < k1; ++k) {
+    const int i = X.loop[k];
+    const double dc = dg[i];
+    if ((dp < 0.0 && dc > 0.0) || (dp > 0.0 && dc < 0.0)) {
+      // interpolate from the inside vertex to the outside one (canonical: same bits for both faces)
+      const Vec3& pin = dp < 0.0 ? verts[ip] : verts[i];
+      const Vec3& pout = dp < 0.0 ? verts[i] : verts[ip];
+      const double din = dp < 0.0 ? dp : dc;
+      const double dout = dp < 0.0 ? dc : dp;
+      const double t = din / (din - dout);
+      out[nout++] = pin + (pout - pin) * t;
+    }
+    if (dc <= 0.0) out[nout++] = verts[i];
+    ip = i;
+    dp = dc;
+  }
+  return nout;
+}
+
+// Face f of X (vertex positions verts) clipped by the planes of mask (order of clip_by_mask); n = the
+// count left. The first plane reads the distances kept by classify (dist[g * kMaxVerts + vertex]).
+PCORE_FN PCORE_KERNEL_INLINE const Vec3* clip_face(const Convex& X, int f, const Vec3* verts, unsigned mask, int first,
+                                                   const Vec3* pn, const double* pd, const double* dist, Vec3* buf,
+                                                   Vec3* tmp, int& n) {
+  if (first >= 0 && ((mask >> first) & 1u)) {
+    const int m = clip_face_first(X, f, verts, dist, buf);
+    if (m >= 0) {
+      n = m;
+      return clip_by_mask(buf, tmp, n, mask & ~(1u << first), -1, pn, pd);
+    }
+  }
   n = 0;
-  for (int k = X.loop_start[f]; k < X.loop_start[f + 1]; ++k) buf[n++] = verts[X.loop[k]];
-  return clip_by_mask(buf, tmp, n, mask, ord, nord, pn, pd);
+  for (int l = X.loop_start[f]; l < X.loop_start[f + 1]; ++l) buf[n++] = verts[X.loop[l]];
+  return clip_by_mask(buf, tmp, n, mask, first, pn, pd);
 }
 
 // poly (n points, held in buf or tmp) clipped once more by pn.x <= pd, into the other buffer.
@@ -124,57 +185,80 @@ PCORE_FN const Vec3* clip_more(const Vec3* poly, int& n, Vec3* buf, Vec3* tmp, c
   return o;
 }
 
-// Candidate planes ordered by decreasing score (insertion sort; a handful of entries).
-PCORE_FN int order_by_score(unsigned mask, const double* score, int* ord) {
-  int n = 0;
-  while (mask) {
-    const int g = pop_lowest(mask);
-    int k = n++;
-    while (k > 0 && score[ord[k - 1]] < score[g]) {
-      ord[k] = ord[k - 1];
-      --k;
-    }
-    ord[k] = g;
-  }
-  return n;
-}
-
-// Classifies points p[0..np) against the planes in mask: out[i] bit g = strictly outside plane g,
-// near[i] bit g = |dist| <= tau; any_near = OR of the near bits (no coplanar face is possible when it
-// is 0). Returns a plane with no point strictly inside (separating or touching support plane), or -1.
-// Structure of arrays so that the inner loop vectorises; the distance is plane_dist's expression term
-// by term (same bits without FMA contraction).
-PCORE_FN int classify(const Vec3* p, int np, unsigned mask, const Vec3* pn, const double* pd, double tau,
-                      unsigned* out, unsigned* near, unsigned& any_near) {
+// Classifies points p[0..np) against the planes in mask: out[i] bit g = strictly outside plane g; the
+// signed distances are kept in dist[g * kMaxVerts + i] (the first clip of every face reads them instead
+// of recomputing them: the same bits); any_near |= some |dist| <= tau (no coplanar face is possible
+// otherwise; the per-vertex near bits are then built from dist, see near_bits). Returns a plane with
+// no point strictly inside (separating or touching support plane), or -1. Structure of arrays so that
+// the inner loop vectorises; the distance is plane_dist's expression term by term (same bits without
+// FMA contraction).
+// kXform: the planes are X's (B's) planes, moved into A's frame here by (r, t), plane by plane, into
+// xn/xd (pn/pd unused), so that a pair separated by the first plane tested pays for one transform only.
+template <bool kXform = false>
+PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, const Vec3* pn, const double* pd,
+                                          double tau, unsigned* out, int keep, double* row, int& any_near, int first = -1,
+                                          const Convex* X = nullptr, const Mat3* r = nullptr,
+                                          const Vec3* t = nullptr, Vec3* xn = nullptr, double* xd = nullptr) {
+  // 64-bit lanes throughout (masks, flags) and an even count (the last point repeated), so that the
+  // inner loop vectorises without a scalar tail or type conversions.
   double px[kMaxVerts], py[kMaxVerts], pz[kMaxVerts];
+  unsigned long long o64[kMaxVerts];
   for (int i = 0; i < np; ++i) {
     px[i] = p[i].x;
     py[i] = p[i].y;
     pz[i] = p[i].z;
-    out[i] = near[i] = 0u;
+    o64[i] = 0u;
   }
-  while (mask) {
-    const int g = pop_lowest(mask);
-    const double nx = pn[g].x, ny = pn[g].y, nz = pn[g].z, d = pd[g];
-    const unsigned bit = 1u << g;
-    int any_in = 0;
-    for (int i = 0; i < np; ++i) {
+  const int npp = (np + 1) & ~1;
+  if (npp != np) {
+    px[np] = px[np - 1];
+    py[np] = py[np - 1];
+    pz[np] = pz[np - 1];
+    o64[np] = 0u;
+  }
+  unsigned long long nr = 0u;
+  double scratch[kMaxVerts];
+  // plane first (a member of mask, or -1) is tested first: the likeliest separating plane
+  if (first >= 0) mask &= ~(1u << first);
+  for (int g = first; g >= 0 || mask; g = -1) {
+    if (g < 0) g = pop_lowest(mask);
+    if (kXform) {
+      xn[g] = mat_mul(*r, X->n[g]);
+      xd[g] = X->d[g] + dot(xn[g], *t);
+    }
+    const Vec3& n = kXform ? xn[g] : pn[g];
+    const double nx = n.x, ny = n.y, nz = n.z, d = kXform ? xd[g] : pd[g];
+    const unsigned long long bit = 1ull << g;
+    double* dg = g == keep ? row : scratch;
+    unsigned long long any_in = 0u;
+    for (int i = 0; i < npp; ++i) {
       const double s = nx * px[i] + ny * py[i] + nz * pz[i] - d;
-      out[i] |= s > 0.0 ? bit : 0u;
-      near[i] |= (s <= tau && s >= -tau) ? bit : 0u;
-      any_in |= s < 0.0;
+      dg[i] = s;
+      o64[i] |= (s > 0.0 ? ~0ull : 0ull) & bit;
+      nr |= std::fabs(s) <= tau ? ~0ull : 0ull;
+      any_in |= s < 0.0 ? ~0ull : 0ull;
     }
     if (!any_in) return g;
   }
-  unsigned nr = 0u;
-  for (int i = 0; i < np; ++i) nr |= near[i];
-  any_near = nr;
+  for (int i = 0; i < np; ++i) out[i] = unsigned(o64[i]);
+  any_near |= nr != 0u;
   return -1;
+}
+
+// near[i] bit g = |dist| <= tau (only when some vertex is near; classify's expression, same bits).
+PCORE_FN void near_bits(const Vec3* p, int np, unsigned mask, const Vec3* pn, const double* pd, double tau,
+                        unsigned* near) {
+  for (int i = 0; i < np; ++i) near[i] = 0u;
+  while (mask) {
+    const int g = pop_lowest(mask);
+    const unsigned bit = 1u << g;
+    for (int i = 0; i < np; ++i) near[i] |= std::fabs(plane_dist(pn[g], pd[g], p[i])) <= tau ? bit : 0u;
+  }
 }
 
 // Per candidate face f of X: cut[f] = OR of its vertices' outside bits (minus skip[f]); returns the
 // faces not entirely outside one plane of the other body.
-PCORE_FN unsigned face_masks(const Convex& X, unsigned faces, const unsigned* out, const unsigned* skip, unsigned* cut) {
+PCORE_FN PCORE_KERNEL_INLINE unsigned face_masks(const Convex& X, unsigned faces, const unsigned* out, const unsigned* skip, unsigned* cut) {
   unsigned alive = 0u;
   while (faces) {
     const int f = pop_lowest(faces);
@@ -239,43 +323,80 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   const Vec3 tb = -mat_mul_t(r, t);
   unsigned cand_b = 0u, cand_a = 0u;
   int gbest = 0, fbest = 0;
-  double score_b[kMaxFaces], score_a[kMaxFaces];
+  double sbest = -INFINITY, fscore = -INFINITY;
   for (int g = 0; g < B.nf; ++g) {
     const double s = plane_dist(B.n[g], B.d[g], tb);
     if (s > ra) return note_sep(sep, g + 1);
     if (s >= -ra) cand_b |= 1u << g;
-    score_b[g] = s;
-    if (s > score_b[gbest]) gbest = g;
+    if (s > sbest) {
+      sbest = s;
+      gbest = g;
+    }
   }
   for (int f = 0; f < A.nf; ++f) {
     const double s = plane_dist(A.n[f], A.d[f], t);
     if (s > rb) return note_sep(sep, -(f + 1));
     if (s >= -rb) cand_a |= 1u << f;
-    score_a[f] = s;
-    if (s > score_a[fbest]) fbest = f;
+    if (s > fscore) {
+      fscore = s;
+      fbest = f;
+    }
   }
 
   // 3. support planes of the most separating plane of each body (early exit for neighbours).
-  if (plane_separates(A, B, r, t, gbest + 1)) return note_sep(sep, gbest + 1);
+  // (B's most separating plane is the first one classify tests in 4b.)
   if (plane_separates(A, B, r, t, -(fbest + 1))) return note_sep(sep, -(fbest + 1));
   PairFrame P;
 
-  // 4a. B's candidate planes in A's frame.
-  for (unsigned m = cand_b; m;) {
-    const int g = pop_lowest(m);
-    P.nb[g] = mat_mul(r, B.n[g]);
-    P.db[g] = B.d[g] + dot(P.nb[g], t);
-  }
+  // 4a. B's candidate planes in A's frame: computed by classify (4b), plane by plane.
 
   // 4b. classification of every vertex against the other body's candidate planes; a candidate plane
   // with no vertex of the other body strictly inside separates (full support-plane test). near bits:
   // |dist| <= tau (coplanarity candidates); near_b / near_a: their OR per body.
   const double tau = 64.0 * kUnit * rs;
-  unsigned near_b, near_a;
-  const int gsep = classify(A.v, A.nv, cand_b, P.nb, P.db, tau, P.out_a, P.near_a, near_b);
+  int any_near = 0;
+  const int gsep = classify<true>(A.v, A.nv, cand_b, nullptr, nullptr, tau, P.out_a, gbest, P.dist_a, any_near,
+                                  ((cand_b >> gbest) & 1u) ? gbest : -1, &B, &r, &t, P.nb, P.db);
   if (gsep >= 0) return note_sep(sep, gsep + 1);
+
+  // 4b'. live_a: the candidate faces of A not entirely outside one plane of B by more than tau (a face
+  // entirely outside a plane of B does not meet B). Only these planes of A can bound I on B's side:
+  // if A ∩ B is not empty, A ∩ B = A' ∩ B with A' the intersection of the half-spaces of the faces of
+  // A that meet B (a point of A' ∩ B outside A would leave A, on the segment from a point of A ∩ B,
+  // through a face of A that meets B, whose half-space excludes it). So B's vertices are classified,
+  // and B's faces clipped, against live_a only. When dA contributes nothing (A ∩ B empty, or I = B),
+  // the other candidate planes are tested after the clipping of A's faces (below).
+  const bool near_a_done = any_near != 0;
+  if (near_a_done) near_bits(A.v, A.nv, cand_b, P.nb, P.db, tau, P.near_a);
+  // The same pass gives A's face masks for the case without coplanar pairs (face_masks with no skip):
+  // cut_a[f] = OR of the outside bits of f's vertices, alive0_a = the faces not entirely outside one
+  // plane of B.
+  unsigned live_a = 0u, alive0_a = 0u;
+  unsigned cut_a[kMaxFaces], cut_b[kMaxFaces];
+  for (unsigned ma = cand_a; ma;) {
+    const int f = pop_lowest(ma);
+    unsigned a = ~0u, o = 0u, al = ~0u;
+    if (near_a_done) {
+      for (int k = A.loop_start[f]; k < A.loop_start[f + 1]; ++k) {
+        const unsigned m = P.out_a[A.loop[k]];
+        a &= m;
+        o |= m;
+        al &= m & ~P.near_a[A.loop[k]];
+      }
+    } else {
+      for (int k = A.loop_start[f]; k < A.loop_start[f + 1]; ++k) {
+        const unsigned m = P.out_a[A.loop[k]];
+        a &= m;
+        o |= m;
+      }
+      al = a;
+    }
+    cut_a[f] = o;
+    if (!a) alive0_a |= 1u << f;
+    if (!al) live_a |= 1u << f;
+  }
   for (int j = 0; j < B.nv; ++j) P.wb[j] = body_to_a_m(B.v[j], r, t);
-  const int fsep = classify(P.wb, B.nv, cand_a, A.n, A.d, tau, P.out_b, P.near_b, near_a);
+  const int fsep = classify(P.wb, B.nv, live_a, A.n, A.d, tau, P.out_b, fbest, P.dist_b, any_near);
   if (fsep >= 0) return note_sep(sep, -(fsep + 1));
 
   // 4c. coplanar pairs (f, g): one face within tau of the other's plane (near bits of all its
@@ -285,7 +406,9 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   unsigned copl_a = 0u, skip_b = 0u;
   unsigned skip_a[kMaxFaces], skip_none[kMaxFaces];
   for (unsigned ma = cand_a; ma;) skip_a[pop_lowest(ma)] = 0u;
-  if (near_a | near_b) {
+  if (any_near) {
+    if (!near_a_done) near_bits(A.v, A.nv, cand_b, P.nb, P.db, tau, P.near_a);
+    near_bits(P.wb, B.nv, live_a, A.n, A.d, tau, P.near_b);
     unsigned near_fa[kMaxFaces], near_fb[kMaxFaces];
     unsigned any_near = 0u;
     for (unsigned ma = cand_a; ma;) {
@@ -299,7 +422,7 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
       const int g = pop_lowest(mb);
       unsigned nr = ~0u;
       for (int k = B.loop_start[g]; k < B.loop_start[g + 1]; ++k) nr &= P.near_b[B.loop[k]];
-      near_fb[g] = nr & cand_a;
+      near_fb[g] = nr & live_a;
       any_near |= near_fb[g];
     }
     for (unsigned ma = any_near ? cand_a : 0u; ma;) {
@@ -318,8 +441,7 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   }
   const unsigned faces_b = cand_b & ~skip_b;
   for (unsigned m = faces_b; m;) skip_none[pop_lowest(m)] = 0u;
-  unsigned cut_a[kMaxFaces], cut_b[kMaxFaces];
-  const unsigned alive_a = face_masks(A, cand_a, P.out_a, skip_a, cut_a);
+  const unsigned alive_a = (copl_a ? face_masks(A, cand_a, P.out_a, skip_a, cut_a) : alive0_a) & live_a;
   const unsigned alive_b = face_masks(B, faces_b, P.out_b, skip_none, cut_b);
   if (!alive_a && !alive_b) return;
 
@@ -359,9 +481,8 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
     cut_a[f] &= ~(1u << g);
     cut_b[g] &= ~(1u << f);
   }
-  int ord_b[kMaxFaces], ord_a[kMaxFaces];
-  const int nord_b = order_by_score(cand_b, score_b, ord_b);
-  const int nord_a = order_by_score(cand_a, score_a, ord_a);
+  // clipping order (clip_by_mask): the most separating plane of the other body first, then index order
+  const int first_b = gbest, first_a = fbest;
 
   // 4c. clipping and moments.
   VolumeAcc acc;
@@ -369,16 +490,18 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   Vec3 sa = {0.0, 0.0, 0.0}, sb = {0.0, 0.0, 0.0}, ma_sum = {0.0, 0.0, 0.0};
   double scal = 0.0;
   Vec3 buf[kMaxPoly], tmp[kMaxPoly];
+  int npoly_a = 0;
 
   for (unsigned m = alive_a; m;) {
     const int f = pop_lowest(m);
     int n;
-    const Vec3* poly = clip_face(A, f, A.v, cut_a[f], ord_b, nord_b, P.nb, P.db, buf, tmp, n);
+    const Vec3* poly = clip_face(A, f, A.v, cut_a[f], first_b, P.nb, P.db, P.dist_a, buf, tmp, n);
     if (((par_a >> f) & 1u) && n >= 3) {  // 4e: keep dist_g - dist_f <= 0
       const int g = partner_a[f];
       poly = clip_more(poly, n, buf, tmp, P.nb[g] - A.n[f], P.db[g] - A.d[f]);
     }
     if (n < 3) continue;
+    ++npoly_a;
     const Vec3 nf = A.n[f];
     const PolyMoments pm = polygon_moments<kFull>(poly, n, nf);
     volume_acc_add<kFull>(acc, pm, nf);
@@ -388,10 +511,28 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
       scal += pm.area;
     }
   }
+  // No part of dA inside B: I has no boundary on dA, so I is empty or I = B. Unless B lies inside
+  // every plane of A (no vertex strictly outside a candidate plane; the other planes have B's sphere
+  // inside), V = 0 and B's faces need not be clipped (the common exit of neighbours that only an
+  // edge x edge axis separates).
+  if (!npoly_a) {
+    unsigned any_out = 0u;
+    for (int j = 0; j < B.nv; ++j) any_out |= P.out_b[j];
+    if (any_out) return;
+    const unsigned rest = cand_a & ~live_a;  // the candidate planes of A not tested yet (4b')
+    if (rest) {
+      unsigned out2[kMaxVerts];
+      int nr2 = 0;
+      const int fsep2 = classify(P.wb, B.nv, rest, A.n, A.d, tau, out2, -1, nullptr, nr2);
+      if (fsep2 >= 0) return note_sep(sep, -(fsep2 + 1));
+      for (int j = 0; j < B.nv; ++j) any_out |= out2[j];
+      if (any_out) return;
+    }
+  }
   for (unsigned m = alive_b; m;) {
     const int g = pop_lowest(m);
     int n;
-    const Vec3* poly = clip_face(B, g, P.wb, cut_b[g], ord_a, nord_a, A.n, A.d, buf, tmp, n);
+    const Vec3* poly = clip_face(B, g, P.wb, cut_b[g], first_a, A.n, A.d, P.dist_b, buf, tmp, n);
     if (((par_b >> g) & 1u) && n >= 3) {  // 4e: the complement, dist_f - dist_g <= 0
       const int f = partner_b[g];
       poly = clip_more(poly, n, buf, tmp, A.n[f] - P.nb[g], A.d[f] - P.db[g]);

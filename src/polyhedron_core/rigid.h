@@ -89,6 +89,22 @@ PCORE_FN void rigid_free_rotate(double* q, double* L, const double* inertia, dou
   rigid_body_to_world(q, lb, L);
 }
 
+// Velocity-Verlet half kick of one rigid body: v += dtf/m f, L += dtf torque (world frame), with
+// dtf = dt/2 * ftm2v. Host fixes and Kokkos kernels (fix nve/polyhedron and /kk) both call this.
+PCORE_FN void rigid_half_kick(double dtf, double mass, double* v, const double* f, double* L,
+                              const double* torque) {
+  const double dtfm = dtf / mass;
+  for (int k = 0; k < 3; ++k) {
+    v[k] += dtfm * f[k];
+    L[k] += dtf * torque[k];
+  }
+}
+
+// Drift of the centre of mass: x += dtv v.
+PCORE_FN void rigid_drift(double dtv, double* x, const double* v) {
+  for (int k = 0; k < 3; ++k) x[k] += dtv * v[k];
+}
+
 // Body-frame angular velocity and rotational kinetic energy of (q, L, I).
 PCORE_FN void rigid_omega_body(const double* q, const double* L, const double* inertia, double* w) {
   double lb[3];

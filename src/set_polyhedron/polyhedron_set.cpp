@@ -49,6 +49,7 @@ void PolyhedronSet::command(int narg, char **arg)
       if (strcmp(arg[i], "quat/random") == 0)
         error->all(FLERR, "polyhedron/set: quat/random needs atom IDs (atom_modify id yes)");
 
+  avec->sync_host();    // atom_style polyhedron/kk: the host copy is written below
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
@@ -102,4 +103,5 @@ void PolyhedronSet::command(int narg, char **arg)
     if (mask[i] & groupbit) nme++;
   MPI_Allreduce(&nme, &n, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (comm->me == 0) utils::logmesg(lmp, "polyhedron/set: {} atom(s) of group {} set\n", n, arg[0]);
+  avec->modified_host();
 }

@@ -419,3 +419,54 @@ TEST(Overlap, SeparationCacheMatchesUncached) {
     }
   EXPECT_GT(filled, separated / 2);
 }
+
+TEST(Overlap, EdgeSeparatedNeighboursGiveZero) {
+  // The geometry of EdgeEdgeCrossing pulled apart by a gap: no face plane of either cube separates
+  // them (only the edge x edge axis z does), so the kernel's exit is "no face of A keeps a polygon and
+  // B is not inside A" (overlap.h). V must be exactly 0 for every gap > 0, in both orders and through
+  // the SeparationCache, and > 0 once the edges cross. (At gap 0 the rounded 45-degree rotations leave
+  // a crossing of ~1e-16 a: V ~ 1e-48 there, a legitimate rounding-level result.)
+  const Convex c = cube_convex(kA);
+  const double h = kA / std::sqrt(2.0);
+  const Pose pa = pose({0.1, -0.2, 0.3}, axis_angle({1, 0, 0}, M_PI / 4));
+  {
+    const Pose pb = pose(pa.x + Vec3{0, 0, 2 * h}, axis_angle({0, 1, 0}, M_PI / 4));
+    EXPECT_LT(cc(c, pa, c, pb).volume, 1e-40);
+    EXPECT_LT(cc(c, pb, c, pa).volume, 1e-40);
+  }
+  for (double gap : {1e-15, 1e-12, 1e-9, 1e-6, 1e-3, 1e-1}) {
+    SCOPED_TRACE(gap);
+    const Pose pb = pose(pa.x + Vec3{0, 0, 2 * h + gap * kA}, axis_angle({0, 1, 0}, M_PI / 4));
+    const Contact k = cc(c, pa, c, pb), r = cc(c, pb, c, pa);
+    EXPECT_EQ(k.volume, 0.0);
+    EXPECT_EQ(k.overlap, 0);
+    EXPECT_EQ(r.volume, 0.0);
+    EXPECT_TRUE(finite(k) && finite(r));
+    EXPECT_EQ(overlap_volume_convex(c, pa, c, pb), 0.0);
+    SeparationCache cache{0, {0.0, 0.0, 0.0}};
+    for (int pass = 0; pass < 2; ++pass) EXPECT_EQ(overlap_convex_cached(c, pa, c, pb, cache).volume, 0.0);
+  }
+  for (double delta : {1e-12, 1e-6}) {
+    const Pose pb = pose(pa.x + Vec3{0, 0, 2 * h - delta * kA}, axis_angle({0, 1, 0}, M_PI / 4));
+    EXPECT_GT(cc(c, pa, c, pb).volume, 0.0);
+    EXPECT_GT(cc(c, pb, c, pa).volume, 0.0);
+  }
+}
+
+TEST(Overlap, InnerBoxOnOuterFaceFromInside) {
+  // B inside A with one face on A's face (same orientation): I = B. Every face of A is then either
+  // entirely outside a plane of B or coplanar, so A's side gives no polygon but the coplanar one, and
+  // B's faces must be clipped (or not) by all of A's planes. V = vol(B) in both orders.
+  const Convex A = box_convex({-1, -1, -1}, {1, 1, 1});
+  const Convex B = box_convex({0.5, -0.25, -0.125}, {1, 0.25, 0.125});
+  const Convex Bin = box_convex({0.5, -0.25, -0.125}, {0.75, 0.25, 0.125});  // strictly inside
+  const double vb = 0.5 * 0.5 * 0.25, vin = 0.25 * 0.5 * 0.25;
+  for (const Quat& q : {qid(), axis_angle({1, 2, 3}, 0.7)}) {
+    const Pose p = pose({0.3, 0.1, -0.2}, q);
+    EXPECT_NEAR(cc(A, p, B, p).volume, vb, 1e-15);
+    EXPECT_NEAR(cc(B, p, A, p).volume, vb, 1e-15);
+    EXPECT_NEAR(cc(A, p, Bin, p).volume, vin, 1e-15);
+    EXPECT_NEAR(cc(Bin, p, A, p).volume, vin, 1e-15);
+    EXPECT_TRUE(finite(cc(A, p, B, p)));
+  }
+}

@@ -1,0 +1,512 @@
+#include "pair_polyhedron_volume_kokkos.h"
+
+#include "atom_kokkos.h"
+#include "atom_masks.h"
+#include "comm.h"
+#include "compute.h"
+#include "error.h"
+#include "fix_neigh_history_kokkos.h"
+#include "force.h"
+#include "kokkos.h"
+#include "memory_kokkos.h"
+#include "modify.h"
+#include "neigh_list_kokkos.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "polyhedron_core/rigid.h"
+
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+#include <utility>
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr int kMaxPairs = pcore::kMaxPieces * pcore::kMaxPieces;
+constexpr int H = pcore::kLawHistory;
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   kernel 1 (parallel_scan over ilist): the bounding-sphere test of the CPU style, before anything
+   else; rejected neighbours get touch = 0 and a zero history (as the CPU style), candidates are
+   compacted into cand[] in (ilist, neighbour) order. Writes only in the final pass and only below
+   the capacity of cand (the caller reruns with a larger buffer when the total does not fit).
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::candidates(const int ii, int &offset,
+                                                                             const bool final) const
+{
+  const int i = ilist[ii];
+  const int jnum = numneigh[i];
+  const double xi = x(i, 0), yi = x(i, 1), zi = x(i, 2), ri = radius[i];
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = neighbors(i, jj) & NEIGHMASK;
+    const double dx = xi - x(j, 0), dy = yi - x(j, 1), dz = zi - x(j, 2);
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const double radsum = ri + radius[j];
+    if (rsq >= radsum * radsum) {
+      if (final) {
+        touch(i, jj) = 0;
+        if (update_history) zero_history(i, jj);
+      }
+      continue;
+    }
+    if (final && offset < (int) cand.extent(0)) {
+      cand(offset, 0) = i;
+      cand(offset, 1) = jj;
+    }
+    offset++;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   kernel 2 (one thread per candidate pair): what the CPU style's inner loop does for one neighbour,
+   history in body-A orientation (see the header), f/torque by atomic adds.
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::operator()(const int c, EV_FLOAT &ev) const
+{
+  const int i = cand(c, 0), jj = cand(c, 1);
+  const int j = neighbors(i, jj) & NEIGHMASK;
+  if (record) rec(c, 2) = 0.0;    // V = 0 marks "no contact" for the host copy
+
+  const bool swap = tag[j] < tag[i];
+  const int a = swap ? j : i, b = swap ? i : j;
+  const pcore::Shape &sa = shape(type_shape(type[a]));
+  const pcore::Shape &sb = shape(type_shape(type[b]));
+  const pcore::Pose pa{pcore::Vec3{x(a, 0), x(a, 1), x(a, 2)},
+                       pcore::Quat{quat(a, 0), quat(a, 1), quat(a, 2), quat(a, 3)}};
+  const pcore::Pose pb{pcore::Vec3{x(b, 0), x(b, 1), x(b, 2)},
+                       pcore::Quat{quat(b, 0), quat(b, 1), quat(b, 2), quat(b, 3)}};
+  pcore::PieceContact pc[kMaxPairs];
+  const int npc = pcore::overlap_pieces(sa, pa, sb, pb, pc, kMaxPairs);
+  if (npc == 0) {
+    touch(i, jj) = 0;
+    if (update_history) zero_history(i, jj);
+    return;
+  }
+  touch(i, jj) = 1;
+
+  // the motion of A and B (PairPolyhedronVolume::make_bodies, from device arrays)
+  pcore::LawBodies bodies;
+  bodies.d = pb.x - pa.x;
+  bodies.va = pcore::Vec3{v(a, 0), v(a, 1), v(a, 2)};
+  bodies.vb = pcore::Vec3{v(b, 0), v(b, 1), v(b, 2)};
+  {
+    double q[4], L[3], in[3], w[3];
+    for (int k = 0; k < 4; k++) q[k] = quat(a, k);
+    for (int k = 0; k < 3; k++) L[k] = angmom(a, k), in[k] = inertia(type[a], k);
+    pcore::rigid_omega_world(q, L, in, w);
+    bodies.wa = pcore::Vec3{w[0], w[1], w[2]};
+    for (int k = 0; k < 4; k++) q[k] = quat(b, k);
+    for (int k = 0; k < 3; k++) L[k] = angmom(b, k), in[k] = inertia(type[b], k);
+    pcore::rigid_omega_world(q, L, in, w);
+    bodies.wb = pcore::Vec3{w[0], w[1], w[2]};
+  }
+  bodies.mstar = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
+  bodies.aref = aref(type[a], type[b]);
+  const pcore::LawParams &lp = law(type[i], type[j]);
+
+  const int base = dnum * jj;
+  unsigned long long used = 0;    // P*P <= 64 slots
+  pcore::PairSum sum = pcore::pair_sum_zero();
+  double hl[H];
+  for (int m = 0; m < npc; m++) {
+    const pcore::Contact &ct = pc[m].c;
+    const int slot = pc[m].k * P + pc[m].l;    // body-A orientation: no sign, no transposition
+    used |= 1ull << slot;
+    for (int k = 0; k < H; k++) hl[k] = hist(i, base + H * slot + k);
+    const pcore::LawResult r = pcore::contact_law(ct, bodies, lp, dt_law, hl);
+    if (update_history)
+      for (int k = 0; k < H; k++) hist(i, base + H * slot + k) = hl[k];
+    pcore::pair_sum_add(sum, ct, r);
+  }
+  if (update_history)
+    for (int s = 0; s < P * P; s++)
+      if (!(used >> s & 1ull))
+        for (int k = 0; k < H; k++) hist(i, base + H * s + k) = 0.0;
+
+  // list orientation (force on j from i)
+  const pcore::Vec3 fj = swap ? sum.force_b * -1.0 : sum.force_b;
+  const pcore::Vec3 ti = swap ? sum.torque_b : sum.torque_a, tj = swap ? sum.torque_a : sum.torque_b;
+  const double evdwl = sum.energy;
+  Kokkos::atomic_add(&f(i, 0), -fj.x);
+  Kokkos::atomic_add(&f(i, 1), -fj.y);
+  Kokkos::atomic_add(&f(i, 2), -fj.z);
+  Kokkos::atomic_add(&torque(i, 0), ti.x);
+  Kokkos::atomic_add(&torque(i, 1), ti.y);
+  Kokkos::atomic_add(&torque(i, 2), ti.z);
+  const bool jlocal = newton_pair || j < nlocal;
+  if (jlocal) {
+    Kokkos::atomic_add(&f(j, 0), fj.x);
+    Kokkos::atomic_add(&f(j, 1), fj.y);
+    Kokkos::atomic_add(&f(j, 2), fj.z);
+    Kokkos::atomic_add(&torque(j, 0), tj.x);
+    Kokkos::atomic_add(&torque(j, 1), tj.y);
+    Kokkos::atomic_add(&torque(j, 2), tj.z);
+  }
+
+  // Pair::ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0, F_i, del) with F_i = -fj, del = x_i - x_j
+  if (eflag_global || vflag_global || eflag_atom || vflag_atom) {
+    const double delx = x(i, 0) - x(j, 0), dely = x(i, 1) - x(j, 1), delz = x(i, 2) - x(j, 2);
+    const double fx = -fj.x, fy = -fj.y, fz = -fj.z;
+    const double vv[6] = {delx * fx, dely * fy, delz * fz, delx * fy, delx * fz, dely * fz};
+    const double wi = (newton_pair || i < nlocal) ? 0.5 : 0.0, wj = jlocal ? 0.5 : 0.0;
+    if (eflag_global) ev.evdwl += (wi + wj) * evdwl;
+    if (vflag_global)
+      for (int k = 0; k < 6; k++) ev.v[k] += (wi + wj) * vv[k];
+    if (eflag_atom) {
+      if (wi > 0.0) Kokkos::atomic_add(&eatom(i), 0.5 * evdwl);
+      if (wj > 0.0) Kokkos::atomic_add(&eatom(j), 0.5 * evdwl);
+    }
+    if (vflag_atom)
+      for (int k = 0; k < 6; k++) {
+        if (wi > 0.0) Kokkos::atomic_add(&vatom(i, k), 0.5 * vv[k]);
+        if (wj > 0.0) Kokkos::atomic_add(&vatom(j, k), 0.5 * vv[k]);
+      }
+  }
+
+  // contact record (PairPolyhedronVolume::compute's ContactRecord, as doubles)
+  if (record) {
+    const pcore::Vec3 nab = pcore::pair_sum_normal(sum);
+    const pcore::Vec3 nrm = swap ? nab * -1.0 : nab;
+    const pcore::Vec3 dc = pcore::pair_sum_centroid(sum) + (pa.x - pcore::Vec3{x(i, 0), x(i, 1), x(i, 2)});
+    rec(c, 0) = i;
+    rec(c, 1) = j;
+    rec(c, 2) = sum.volume;
+    rec(c, 3) = sum.area;
+    rec(c, 4) = sum.surface_area;
+    rec(c, 5) = nrm.x;
+    rec(c, 6) = nrm.y;
+    rec(c, 7) = nrm.z;
+    rec(c, 8) = dc.x;
+    rec(c, 9) = dc.y;
+    rec(c, 10) = dc.z;
+    rec(c, 11) = fj.x;
+    rec(c, 12) = fj.y;
+    rec(c, 13) = fj.z;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType>
+PairPolyhedronVolumeKokkos<DeviceType>::PairPolyhedronVolumeKokkos(LAMMPS *lmp) :
+    PairPolyhedronVolume(lmp), avecKK(nullptr), fix_historyKK(nullptr), neighflag(0), params_dirty(1),
+    want_records(0), rec_step(-1), rec_n(0), rec_newton(0), host_list_step(-1), host_list_build(-1)
+{
+  kokkosable = 1;
+  atomKK = (AtomKokkos *) atom;
+  execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
+  datamask_read = X_MASK | V_MASK | F_MASK | TORQUE_MASK | ANGMOM_MASK | TYPE_MASK | TAG_MASK | RMASS_MASK |
+      RADIUS_MASK | QUAT_MASK | ENERGY_MASK | VIRIAL_MASK;
+  datamask_modify = F_MASK | TORQUE_MASK | ENERGY_MASK | VIRIAL_MASK;
+}
+
+template <class DeviceType> PairPolyhedronVolumeKokkos<DeviceType>::~PairPolyhedronVolumeKokkos()
+{
+  if (copymode) return;
+  if (allocated) {
+    memoryKK->destroy_kokkos(k_eatom, eatom);
+    memoryKK->destroy_kokkos(k_vatom, vatom);
+    eatom = nullptr;
+    vatom = nullptr;
+  }
+}
+
+template <class DeviceType> const char *PairPolyhedronVolumeKokkos<DeviceType>::history_fix_style() const
+{
+  return std::is_same<DeviceType, LMPHostType>::value && !std::is_same<DeviceType, LMPDeviceType>::value
+      ? "NEIGH_HISTORY_PV/KK/HOST"
+      : "NEIGH_HISTORY_PV/KK/DEVICE";
+}
+
+template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::init_style()
+{
+  avecKK = dynamic_cast<AtomVecPolyhedronKokkos *>(atom->avec);
+  if (!avecKK)
+    error->all(FLERR, "pair_style polyhedron/volume/kk: atom style is '{}', not polyhedron/kk; use "
+               "'atom_style polyhedron/kk' (or -sf kk)", atom->atom_style);
+
+  PairPolyhedronVolume::init_style();    // checks, type tables, history fix (history_fix_style()), request
+
+  fix_historyKK = dynamic_cast<FixNeighHistoryKokkos<DeviceType> *>(fix_history);
+  if (!fix_historyKK)
+    error->all(FLERR, "pair_style polyhedron/volume/kk: its history fix is not a Kokkos fix (was the "
+               "pair style changed between runs? define it again with pair_style)");
+
+  neighflag = lmp->kokkos->neighflag;
+  NeighRequest *rq = neighbor->requests[neighbor->nrequest - 1];
+  rq->kokkos_host = std::is_same<DeviceType, LMPHostType>::value && !std::is_same<DeviceType, LMPDeviceType>::value;
+  rq->kokkos_device = std::is_same<DeviceType, LMPDeviceType>::value;
+  if (neighflag == HALF || neighflag == HALFTHREAD) {
+    rq->full = 0;
+    rq->half = 1;
+  } else
+    error->all(FLERR, "pair_style polyhedron/volume/kk: needs a half neighbour list; use '-pk kokkos neigh half'");
+  if (npiece_max * npiece_max > 64)
+    error->all(FLERR, "pair_style polyhedron/volume/kk: {} x {} piece pairs exceed 64 history slots",
+               npiece_max, npiece_max);
+
+  // a consumer of the contact list: record the contacts on the device from the first step on
+  for (int k = 0; k < modify->nfix; k++)
+    if (strncmp(modify->fix[k]->style, "heat/polyhedron", 15) == 0) want_records = 1;
+  for (int k = 0; k < modify->ncompute; k++)
+    if (strncmp(modify->compute[k]->style, "polyhedron/", 11) == 0) want_records = 1;
+  params_dirty = 1;
+  rec_step = -1;
+}
+
+// newton_pair on: the stock fix neigh/history/kk of LAMMPS 29Sep2021 has no reverse communication of
+// the history of pairs with ghost atoms (the CPU fix has), so a contact whose pair moves to the other
+// atom's list at a re-neighbouring loses its tangential spring. Without friction there is no history.
+template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::setup()
+{
+  PairPolyhedronVolume::setup();
+  if (!force->newton_pair) return;
+  for (int t = 1; t <= atom->ntypes; t++)
+    for (int u = t; u <= atom->ntypes; u++)
+      if (mu[t][u] > 0.0)
+        error->all(FLERR, "pair_style polyhedron/volume/kk: newton_pair on loses the tangential history of "
+                   "contacts with ghost atoms (LAMMPS 29Sep2021's fix neigh/history/kk does not reverse-"
+                   "communicate it); use newton off (-pk kokkos neigh half newton off), or mu 0 (types {} {} "
+                   "have mu {})", t, u, mu[t][u]);
+}
+
+template <class DeviceType> double PairPolyhedronVolumeKokkos<DeviceType>::init_one(int i, int j)
+{
+  params_dirty = 1;
+  return PairPolyhedronVolume::init_one(i, j);
+}
+
+// The per-type tables of the base class (law parameters, inertia, A_ref) on the device. A_ref is
+// computed here with the CPU style's expression so that both styles use the same bits.
+template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::update_params()
+{
+  const int n = atom->ntypes + 1;
+  d_law = Kokkos::View<pcore::LawParams **, DeviceType>("polyhedron/volume/kk:law", n, n);
+  d_aref = Kokkos::View<double **, DeviceType>("polyhedron/volume/kk:aref", n, n);
+  d_inertia = Kokkos::View<double *[3], DeviceType>("polyhedron/volume/kk:inertia", n);
+  auto h_law = Kokkos::create_mirror_view(d_law);
+  auto h_aref = Kokkos::create_mirror_view(d_aref);
+  auto h_inertia = Kokkos::create_mirror_view(d_inertia);
+  for (int t = 1; t < n; t++) {
+    for (int k = 0; k < 3; k++) h_inertia(t, k) = inertia[3 * t + k];
+    for (int u = 1; u < n; u++) {
+      h_law(t, u) = law_params[t][u];
+      h_aref(t, u) = std::cbrt(type_volume[t] * type_volume[u]);
+    }
+  }
+  Kokkos::deep_copy(d_law, h_law);
+  Kokkos::deep_copy(d_aref, h_aref);
+  Kokkos::deep_copy(d_inertia, h_inertia);
+  params_dirty = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
+{
+  if (params_dirty) update_params();
+  ev_init(eflag_in, vflag_in, 0);
+
+  if (eflag_atom) {
+    memoryKK->destroy_kokkos(k_eatom, eatom);
+    memoryKK->create_kokkos(k_eatom, eatom, maxeatom, "pair:eatom");
+  }
+  if (vflag_atom) {
+    memoryKK->destroy_kokkos(k_vatom, vatom);
+    memoryKK->create_kokkos(k_vatom, vatom, maxvatom, "pair:vatom");
+  }
+
+  atomKK->sync(execution_space, datamask_read);
+  if (eflag_in || vflag_in) atomKK->modified(execution_space, datamask_modify);
+  else atomKK->modified(execution_space, F_MASK | TORQUE_MASK);
+
+  PairPolyhedronVolumeKernel<DeviceType> k;
+  k.x = atomKK->k_x.view<DeviceType>();
+  k.v = atomKK->k_v.view<DeviceType>();
+  k.angmom = atomKK->k_angmom.view<DeviceType>();
+  k.quat = avecKK->k_quat.template view<DeviceType>();
+  k.f = atomKK->k_f.view<DeviceType>();
+  k.torque = atomKK->k_torque.view<DeviceType>();
+  k.type = atomKK->k_type.view<DeviceType>();
+  k.tag = atomKK->k_tag.view<DeviceType>();
+  k.rmass = atomKK->k_rmass.view<DeviceType>();
+  k.radius = atomKK->k_radius.view<DeviceType>();
+  k.shape = avecKK->k_shape.template view<DeviceType>();
+  k.type_shape = avecKK->k_type_shape.template view<DeviceType>();
+  k.law = d_law;
+  k.aref = d_aref;
+  k.inertia = d_inertia;
+  if (eflag_atom) k.eatom = k_eatom.view<DeviceType>();
+  if (vflag_atom) k.vatom = k_vatom.view<DeviceType>();
+
+  NeighListKokkos<DeviceType> *k_list = static_cast<NeighListKokkos<DeviceType> *>(list);
+  k.neighbors = k_list->d_neighbors;
+  k.ilist = k_list->d_ilist;
+  k.numneigh = k_list->d_numneigh;
+  fix_historyKK->k_firstflag.template sync<DeviceType>();
+  fix_historyKK->k_firstvalue.template sync<DeviceType>();
+  k.touch = fix_historyKK->k_firstflag.template view<DeviceType>();
+  k.hist = fix_historyKK->k_firstvalue.template view<DeviceType>();
+
+  k.P = npiece_max;
+  k.dnum = dnum;
+  k.nlocal = atom->nlocal;
+  k.newton_pair = force->newton_pair;
+  // setup (run start): no second increment of the springs (as the CPU style, dt = 0 there)
+  k.update_history = update->setupflag ? 0 : 1;
+  k.dt_law = k.update_history ? dt : 0.0;
+  k.eflag_global = eflag_global;
+  k.vflag_global = vflag_global;
+  k.eflag_atom = eflag_atom;
+  k.vflag_atom = vflag_atom;
+  k.record = want_records;
+
+  // kernel 1: candidates (rerun once with a larger buffer when they do not fit)
+  const int inum = list->inum;
+  int ncand = 0;
+  PairPolyhedronVolumeScan<DeviceType> scan;
+  scan.k = k;
+  scan.k.cand = d_cand;
+  Kokkos::parallel_scan(Kokkos::RangePolicy<DeviceType>(0, inum), scan, ncand);
+  if (ncand > (int) d_cand.extent(0)) {
+    d_cand = Kokkos::View<int *[2], DeviceType>("polyhedron/volume/kk:cand", ncand + ncand / 4 + 16);
+    scan.k.cand = d_cand;
+    Kokkos::parallel_scan(Kokkos::RangePolicy<DeviceType>(0, inum), scan, ncand);
+  }
+  k.cand = d_cand;
+  if (want_records && (int) d_rec.extent(0) < ncand)
+    d_rec = Kokkos::View<double **, Kokkos::LayoutRight, DeviceType>("polyhedron/volume/kk:rec",
+                                                                     ncand + ncand / 4 + 16, kPPVRecord);
+  k.rec = d_rec;
+
+  // kernel 2: the pairs
+  EV_FLOAT ev;
+  if (ncand > 0) Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, ncand), k, ev);
+
+  fix_historyKK->k_firstflag.template modify<DeviceType>();
+  fix_historyKK->k_firstvalue.template modify<DeviceType>();
+
+  if (eflag_global) eng_vdwl += ev.evdwl;
+  if (vflag_global)
+    for (int m = 0; m < 6; m++) virial[m] += ev.v[m];
+  if (eflag_atom) {
+    k_eatom.template modify<DeviceType>();
+    k_eatom.template sync<LMPHostType>();
+  }
+  if (vflag_atom) {
+    k_vatom.template modify<DeviceType>();
+    k_vatom.template sync<LMPHostType>();
+  }
+
+  // the host contact list is made from these records when a consumer asks (extract)
+  rec_step = want_records ? update->ntimestep : -1;
+  rec_n = want_records ? ncand : 0;
+  rec_newton = force->newton_pair;
+  contacts.step = -1;
+  contacts.n = 0;
+  contacts.rec = nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   contact list on the host: one device->host copy of the candidate records of the last compute
+   (rows with V = 0 were candidates without contact), in the order of the device's candidate list
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::fill_host_contacts()
+{
+  records.clear();
+  if (rec_n > 0) {
+    auto sub = Kokkos::subview(d_rec, std::make_pair(0, rec_n), Kokkos::ALL());
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sub);
+    for (int c = 0; c < rec_n; c++) {
+      if (!(h(c, 2) > 0.0)) continue;
+      polyhedron::ContactRecord r;
+      r.i = (int) h(c, 0);
+      r.j = (int) h(c, 1);
+      r.volume = h(c, 2);
+      r.area = h(c, 3);
+      r.surface_area = h(c, 4);
+      for (int k = 0; k < 3; k++) {
+        r.normal[k] = h(c, 5 + k);
+        r.dc[k] = h(c, 8 + k);
+        r.force[k] = h(c, 11 + k);
+      }
+      records.push_back(r);
+    }
+  }
+  contacts.step = rec_step;
+  contacts.n = (int) records.size();
+  contacts.newton = (int) rec_newton;
+  contacts.rec = records.empty() ? nullptr : records.data();
+}
+
+template <class DeviceType> void *PairPolyhedronVolumeKokkos<DeviceType>::extract(const char *str, int &dim)
+{
+  if (strcmp(str, "polyhedron/contacts") == 0) {
+    dim = 0;
+    // an unforeseen consumer: records from the next compute on (this step's list stays stale)
+    want_records = 1;
+    if (rec_step >= 0 && rec_step == update->ntimestep && contacts.step != rec_step) fill_host_contacts();
+    return (void *) &contacts;
+  }
+  return PairPolyhedronVolume::extract(str, dim);
+}
+
+/* ----------------------------------------------------------------------
+   single() (compute pair/local): the CPU style's single() on host copies; only the history lookup
+   differs (device neighbour list and history, body-A orientation)
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+const double *PairPolyhedronVolumeKokkos<DeviceType>::single_history(int i, int j, int /*a*/, bool &a_is_listj)
+{
+  a_is_listj = false;    // body-A orientation
+  if (!fix_historyKK || !list) return nullptr;
+  if (host_list_step != update->ntimestep || host_list_build != neighbor->lastcall) {
+    NeighListKokkos<DeviceType> *k_list = static_cast<NeighListKokkos<DeviceType> *>(list);
+    h_neighbors = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k_list->d_neighbors);
+    h_numneigh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k_list->d_numneigh);
+    fix_historyKK->k_firstvalue.template sync<LMPHostType>();
+    host_list_step = update->ntimestep;
+    host_list_build = neighbor->lastcall;
+  }
+  auto hv = fix_historyKK->k_firstvalue.h_view;
+  for (int pass = 0; pass < 2; pass++) {
+    const int o = pass ? j : i, p = pass ? i : j;
+    if (o >= atom->nlocal || o >= (int) h_numneigh.extent(0)) continue;
+    for (int jj = 0; jj < h_numneigh(o); jj++)
+      if ((h_neighbors(o, jj) & NEIGHMASK) == p) return &hv(o, dnum * jj);
+  }
+  return nullptr;
+}
+
+template <class DeviceType>
+double PairPolyhedronVolumeKokkos<DeviceType>::single(int i, int j, int itype, int jtype, double rsq,
+                                                      double factor_coul, double factor_lj, double &fforce)
+{
+  atomKK->sync(Host, X_MASK | V_MASK | ANGMOM_MASK | TYPE_MASK | TAG_MASK | RMASS_MASK | QUAT_MASK);
+  return PairPolyhedronVolume::single(i, j, itype, jtype, rsq, factor_coul, factor_lj, fforce);
+}
+
+template <class DeviceType> double PairPolyhedronVolumeKokkos<DeviceType>::memory_usage()
+{
+  double bytes = PairPolyhedronVolume::memory_usage();
+  bytes += (double) d_cand.extent(0) * 2 * sizeof(int);
+  bytes += (double) d_rec.extent(0) * kPPVRecord * sizeof(double);
+  return bytes;
+}
+
+namespace LAMMPS_NS {
+template class PairPolyhedronVolumeKokkos<LMPDeviceType>;
+#ifdef LMP_KOKKOS_GPU
+template class PairPolyhedronVolumeKokkos<LMPHostType>;
+#endif
+}    // namespace LAMMPS_NS

@@ -1,0 +1,156 @@
+/* pair_style polyhedron/volume/kk (also /kk/device, /kk/host): pair_style polyhedron/volume with the
+   whole force computation on the Kokkos device (atom_style polyhedron/kk, -k on ... -sf kk,
+   -pk kokkos neigh half [newton off]).
+
+   Same physics as the CPU style, by construction: this class IS a PairPolyhedronVolume (settings,
+   pair_coeff, mixing, law parameters, time-step check, restart, extract of the coefficients are that
+   one implementation), and its kernel calls the same core functions (pcore::overlap_pieces, then
+   pcore::contact_law per piece pair, lower tag = body A). What differs:
+   - the data: x, v, angmom, quat, type, tag, rmass, radius and the neighbour list are read on the
+     device, f and torque (and the history) are written there; shapes come from the atom style's
+     device shape table (AtomVecPolyhedronKokkos::k_shape / k_type_shape);
+   - the history (fix NEIGH_HISTORY_PV/KK, device resident) is stored in BODY-A orientation (slot
+     (piece of the lower tag) * P + (piece of the other), F_t = force on the higher tag), not in the
+     CPU style's list orientation: LAMMPS 29Sep2021's fix neigh/history/kk hands a record to the
+     partner atom unchanged (it never calls Pair::transfer_history), and an orientation that does not
+     depend on which atom's list holds the pair is what such a copy keeps valid. The values are
+     bit-for-bit the ones the CPU style hands to the law (it negates/transposes exactly);
+   - the contact list for fix heat/polyhedron and compute polyhedron/contact: written on the device
+     every step while a consumer exists, copied to the host only when extract("polyhedron/contacts")
+     asks for it (see extract()).
+
+   Kernels (compute()): (1) a scan over the local atoms: bounding-sphere test of every neighbour
+   (what the CPU style does first), zero the history of the rejected ones, compact the candidates
+   (i, jj) in (ilist, neighbour) order; (2) one thread per candidate pair: the core's overlap_pieces
+   (its own bounding-sphere and support-plane rejection, then the clip), the law, history, f/torque
+   by atomic adds on both atoms, energy/virial as a reduction. */
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(polyhedron/volume/kk,PairPolyhedronVolumeKokkos<LMPDeviceType>);
+PairStyle(polyhedron/volume/kk/device,PairPolyhedronVolumeKokkos<LMPDeviceType>);
+PairStyle(polyhedron/volume/kk/host,PairPolyhedronVolumeKokkos<LMPHostType>);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_POLYHEDRON_VOLUME_KOKKOS_H
+#define LMP_PAIR_POLYHEDRON_VOLUME_KOKKOS_H
+
+#include "atom_vec_polyhedron_kokkos.h"    // first: Kokkos before the core (device-callable PCORE_FN)
+#include "kokkos_type.h"
+#include "pair_kokkos.h"
+#include "pair_polyhedron_volume.h"
+
+#include "polyhedron_core/compound.h"
+#include "polyhedron_core/contact_law.h"
+
+namespace LAMMPS_NS {
+
+template <class DeviceType> class FixNeighHistoryKokkos;
+
+// Doubles per contact record on the device: i, j, V, A_c, S_area, normal(3), dc(3), force(3)
+constexpr int kPPVRecord = 14;
+
+// Device data of one compute() (a plain functor: no LAMMPS object is copied to the device).
+template <class DeviceType> struct PairPolyhedronVolumeKernel {
+  typedef DeviceType device_type;
+  typedef ArrayTypes<DeviceType> AT;
+  typedef EV_FLOAT value_type;
+
+  typename AT::t_x_array_randomread x;
+  typename AT::t_v_array_randomread v, angmom;
+  Kokkos::View<const double *[4], Kokkos::LayoutRight, DeviceType, Kokkos::MemoryTraits<Kokkos::RandomAccess>> quat;
+  typename AT::t_f_array f, torque;
+  typename AT::t_int_1d_randomread type;
+  typename AT::t_tagint_1d tag;
+  typename AT::t_float_1d_randomread rmass, radius;
+  typename AT::t_neighbors_2d neighbors;
+  typename AT::t_int_1d_randomread ilist, numneigh;
+  typename AT::t_int_2d touch;
+  typename AT::t_float_2d hist;
+  Kokkos::View<int *[2], DeviceType> cand;                  // (i, jj) of the candidate pairs
+  Kokkos::View<const pcore::Shape *, DeviceType> shape;    // the atom style's table
+  Kokkos::View<const int *, DeviceType> type_shape;
+  Kokkos::View<const pcore::LawParams **, DeviceType> law;  // [itype][jtype]
+  Kokkos::View<const double **, DeviceType> aref;           // [itype][jtype] (V_i V_j)^(1/3)
+  Kokkos::View<const double *[3], DeviceType> inertia;      // [type]
+  Kokkos::View<double **, Kokkos::LayoutRight, DeviceType> rec;    // [cand][kPPVRecord]
+  typename AT::t_efloat_1d eatom;
+  typename AT::t_virial_array vatom;
+
+  int P, dnum, nlocal, newton_pair, update_history, record, eflag_global, vflag_global, eflag_atom,
+      vflag_atom;
+  double dt_law;
+
+  // scan over ilist: bounding-sphere candidates, compacted; rejected neighbours lose their history
+  KOKKOS_INLINE_FUNCTION void candidates(const int ii, int &offset, const bool final) const;
+  // one candidate pair
+  KOKKOS_INLINE_FUNCTION void operator()(const int c, EV_FLOAT &ev) const;
+
+  KOKKOS_INLINE_FUNCTION void zero_history(int i, int jj) const
+  {
+    for (int k = 0; k < dnum; k++) hist(i, dnum * jj + k) = 0.0;
+  }
+};
+
+// kernel 1 as its own functor (parallel_scan takes the functor's value_type: an int here)
+template <class DeviceType> struct PairPolyhedronVolumeScan {
+  typedef DeviceType device_type;
+  typedef int value_type;
+  PairPolyhedronVolumeKernel<DeviceType> k;
+  KOKKOS_INLINE_FUNCTION void operator()(const int ii, int &offset, const bool final) const
+  {
+    k.candidates(ii, offset, final);
+  }
+};
+
+template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhedronVolume {
+ public:
+  typedef DeviceType device_type;
+  typedef ArrayTypes<DeviceType> AT;
+
+  PairPolyhedronVolumeKokkos(class LAMMPS *);
+  ~PairPolyhedronVolumeKokkos() override;
+
+  void compute(int, int) override;
+  void init_style() override;
+  void setup() override;
+  double init_one(int, int) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+ protected:
+  class AtomVecPolyhedronKokkos *avecKK;
+  FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
+  int neighflag;
+  int params_dirty;
+
+  Kokkos::View<pcore::LawParams **, DeviceType> d_law;
+  Kokkos::View<double **, DeviceType> d_aref;
+  Kokkos::View<double *[3], DeviceType> d_inertia;
+  Kokkos::View<int *[2], DeviceType> d_cand;
+  Kokkos::View<double **, Kokkos::LayoutRight, DeviceType> d_rec;
+  DAT::tdual_efloat_1d k_eatom;
+  DAT::tdual_virial_array k_vatom;
+
+  // contact list: records of the last compute on the device, host copy made on demand
+  int want_records;          // 1 while a consumer exists (init_style) or has asked (extract)
+  bigint rec_step;           // step of the device records, -1 when the last compute wrote none
+  int rec_n;                 // candidates of that compute (rows of d_rec)
+  double rec_newton;
+
+  // host copies of the device neighbour list for single() (compute pair/local), per step
+  bigint host_list_step, host_list_build;
+  typename ArrayTypes<LMPHostType>::t_neighbors_2d h_neighbors;
+  typename ArrayTypes<LMPHostType>::t_int_1d h_numneigh;
+
+  const char *history_fix_style() const override;
+  const double *single_history(int i, int j, int a, bool &a_is_listj) override;
+  void update_params();
+  void fill_host_contacts();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

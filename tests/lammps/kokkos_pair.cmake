@@ -1,0 +1,70 @@
+# pair_style polyhedron/volume/kk (issue #6) against the CPU pair style: each case runs the same deck
+# twice, CPU styles first (writes a reference file: ctest fixture), then through Kokkos OpenMP
+# (-k on t 2 -sf kk -pk kokkos neigh half newton off), which compares every number to 1e-10 relative.
+set(KK_ARGS -k on t 2 -sf kk -pk kokkos neigh half)
+# decks of a few particles: one thread (two threads on a loaded 2-core CI machine spin at barriers)
+set(KK_ARGS1 -k on t 1 -sf kk -pk kokkos neigh half)
+set(KK_DECK ${DECKS}/kokkos_pair_bed.in)
+set(KK_USED --expect "pair polyhedron/volume/kk, perpetual" --expect "^SOURCE 1$")
+
+# bed: cubes, energy form; compound: crossp + cubes (piece-pair history slots); box: the bed between
+# fix wall/polyhedron zlo/zhi walls, i.e. fix wall/polyhedron/kk too (dense: > 8 contacts per atom)
+foreach(c bed compound box)
+  set(_extra)
+  if(c STREQUAL "box")
+    set(_extra --expect "style = wall/polyhedron/kk")
+  endif()
+  deck_test(lammps.kokkos_pair_${c}_cpu LABELS kokkos ARGS --expect "^KKPAIR_REF_WRITTEN ${c}$"
+    -- -in ${KK_DECK} ${VARS} -var case ${c} -var mode write)
+  set_tests_properties(lammps.kokkos_pair_${c}_cpu PROPERTIES FIXTURES_SETUP kokkos_pair_${c})
+  deck_test(lammps.kokkos_pair_${c}_kk LABELS kokkos ARGS
+    --count "14:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED} ${_extra}
+    -- ${KK_ARGS} newton off -in ${KK_DECK} ${VARS} -var case ${c} -var mode compare)
+  set_tests_properties(lammps.kokkos_pair_${c}_kk PROPERTIES FIXTURES_REQUIRED kokkos_pair_${c})
+endforeach()
+
+# newton_pair on: agrees without friction (no history); with friction the /kk style refuses it
+deck_test(lammps.kokkos_pair_newton_on_cpu LABELS kokkos ARGS --expect "^KKPAIR_REF_WRITTEN bed$"
+  -- -in ${KK_DECK} ${VARS} -var case bed -var mode write -var newton on -var mu 0)
+set_tests_properties(lammps.kokkos_pair_newton_on_cpu PROPERTIES FIXTURES_SETUP kokkos_pair_newton_on)
+deck_test(lammps.kokkos_pair_newton_on_kk LABELS kokkos ARGS
+  --count "14:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED}
+  -- ${KK_ARGS} newton on -in ${KK_DECK} ${VARS} -var case bed -var mode compare -var newton on -var mu 0)
+set_tests_properties(lammps.kokkos_pair_newton_on_kk PROPERTIES FIXTURES_REQUIRED kokkos_pair_newton_on)
+deck_test(lammps.kokkos_pair_newton_on_friction LABELS kokkos ARGS --fail --reject "Segmentation|signal"
+  --expect "ERROR: pair_style polyhedron/volume/kk: newton_pair on loses the tangential history"
+  -- ${KK_ARGS} newton on -in ${KK_DECK} ${VARS} -var case bed -var mode compare -var newton on)
+
+# the face-on restitution deck of pair.cmake and the wall decks of wall.cmake, unchanged, through the
+# /kk styles (each with the expectations of its CPU test)
+deck_test(lammps.kokkos_pair_restitution_face LABELS kokkos ARGS
+  --expect "RESTITUTION_OK" --expect "DURATION_OK" --reject "_BAD"
+  --expect "pair polyhedron/volume/kk, perpetual"
+  -- ${KK_ARGS1} newton off -in ${DECKS}/pair_restitution_face.in ${VARS})
+
+# fix heat/polyhedron (CPU fix) reading the /kk pair's contact list (made on the host from the device
+# records when the fix asks) against the fix's own neighbour list and kernel calls: same contacts,
+# temperatures, flows and stability number (1e-12), as heat.cmake's lammps.heat.pair_vs_own
+deck_test(lammps.kokkos_pair_heat_contacts LABELS kokkos ARGS
+  --same PAIRCMP_CONTACTS --same PAIRCMP_T20 --same PAIRCMP_T23 --same PAIRCMP_T44 --same PAIRCMP_QPLATE
+  --same PAIRCMP_QBOT --same PAIRCMP_QTOP --same PAIRCMP_STAB --count "1:^PAIRCMP_CONTACTS 36 36"
+  --expect "pair polyhedron/volume/kk, perpetual"
+  -- ${KK_ARGS1} newton off -in ${DECKS}/heat_pair_compare.in ${VARS} -var newt off)
+
+foreach(w "wall_rest|^REST_OK$" "wall_drop|^RESTITUTION_OK$" "wall_slide|^SLIDE_OK$" "wall_edge|^EDGE45_OK$"
+          "wall_energy|^ENERGY_TILTED_OK$" "wall_box|^BOX_OK$" "pair_column|^COLUMN_OK$")
+  string(FIND "${w}" "|" bar)
+  string(SUBSTRING "${w}" 0 ${bar} deck)
+  math(EXPR bar "${bar} + 1")
+  string(SUBSTRING "${w}" ${bar} -1 ok)
+  deck_test(lammps.kokkos_${deck} LABELS kokkos ARGS --expect "${ok}" --reject "_BAD"
+    -- ${KK_ARGS1} newton off -in ${DECKS}/${deck}.in ${VARS})
+endforeach()
+
+# two ranks through Kokkos (history carried through exchange on the host) against the one-rank CPU run
+if(LAMMPS_WITH_MPI)
+  deck_test(lammps.kokkos_pair_bed_kk_np2 LABELS "kokkos;mpi" ARGS --np 2
+    --expect "1 by 1 by 2 MPI processor grid" --count "14:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED}
+    -- ${KK_ARGS1} newton off -in ${KK_DECK} ${VARS} -var case bed -var mode compare)
+  set_tests_properties(lammps.kokkos_pair_bed_kk_np2 PROPERTIES FIXTURES_REQUIRED kokkos_pair_bed)
+endif()
