@@ -24,9 +24,14 @@ template <class DeviceType> void FixNeighHistoryPolyhedronKokkos<DeviceType>::in
   constexpr bool separate =
       !std::is_same<typename DeviceType::memory_space, typename LMPHostType::memory_space>::value;
   if (separate) {
-    if (this->atom->sortfreq > 0)
-      this->error->all(FLERR, "pair_style polyhedron/volume/kk on a GPU: LAMMPS 29Sep2021's fix "
-                       "neigh/history/kk loses contact history when atoms are sorted; add 'atom_modify sort 0 0'");
+    if (this->atom->sortfreq > 0) {
+      // sorting only reorders memory: switching it off changes no result, losing history would
+      if (this->comm->me == 0)
+        this->error->warning(FLERR, "pair_style polyhedron/volume/kk on a GPU: atom sorting switched off "
+                             "(LAMMPS 29Sep2021's fix neigh/history/kk loses contact history when atoms "
+                             "are sorted); 'atom_modify sort 0 0' silences this");
+      this->atom->sortfreq = 0;
+    }
     if (this->comm->nprocs > 1)
       this->error->all(FLERR, "pair_style polyhedron/volume/kk on a GPU: LAMMPS 29Sep2021's fix "
                        "neigh/history/kk loses contact history when atoms migrate between ranks; run on one rank");

@@ -1,9 +1,14 @@
 # pair_style polyhedron/volume/kk (issue #6) against the CPU pair style: each case runs the same deck
 # twice, CPU styles first (writes a reference file: ctest fixture), then through Kokkos OpenMP
 # (-k on t 2 -sf kk -pk kokkos neigh half newton off), which compares every number to 1e-10 relative.
-set(KK_ARGS -k on t 2 -sf kk -pk kokkos neigh half)
-# decks of a few particles: one thread (two threads on a loaded 2-core CI machine spin at barriers)
-set(KK_ARGS1 -k on t 1 -sf kk -pk kokkos neigh half)
+if(LAMMPS_KOKKOS_CUDA)
+  set(KK_ARGS -k on g 1 -sf kk -pk kokkos neigh half)
+  set(KK_ARGS1 ${KK_ARGS})
+else()
+  set(KK_ARGS -k on t 2 -sf kk -pk kokkos neigh half)
+  # decks of a few particles: one thread (two threads on a loaded 2-core CI machine spin at barriers)
+  set(KK_ARGS1 -k on t 1 -sf kk -pk kokkos neigh half)
+endif()
 set(KK_DECK ${DECKS}/kokkos_pair_bed.in)
 set(KK_USED --expect "pair polyhedron/volume/kk, perpetual" --expect "^SOURCE 1$")
 

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# GPU benchmark of settled polyhedral beds (issue #6): the CPU benchmark's decks (bench/bed_cpu) through
+# the /kk styles on one GPU (-k on g 1 -sf kk -pk kokkos neigh half newton off), after
+# scripts/gpu_build_and_test.sh built everything. Logs and a summary line per case go to $OUT.
+#   bench/bed_gpu/run_gpu_bench.sh [SHAPE NX NZ SETTLE MEASURE]...   (default: cube 30 40 20000 2000)
+set -uo pipefail
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+LOGS="${OUT:-$REPO/build/gpu-logs}"; mkdir -p "$LOGS"
+KK=(-k on g 1 -sf kk -pk kokkos neigh half newton off)
+declare -A RADIUS=([cube]=0.0043301270189221933 [sphenome]=0.0052705269063011307 [hexp]=0.008336861699178303)
+args=("$@"); [[ ${#args[@]} -eq 0 ]] && args=(cube 30 40 20000 2000)
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$LOGS/bench-machine.txt"
+for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
+  shape=${args[k]} nx=${args[k+1]} nz=${args[k+2]} settle=${args[k+3]} measure=${args[k+4]}
+  r=${RADIUS[$shape]}
+  rst="$LOGS/$shape-$nx-$nz.restart"
+  "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.settle_polyhedra" -var shape "$shape" \
+    -var radius "$r" -var nx "$nx" -var nz "$nz" -var settle "$settle" -var out "$rst" \
+    > "$LOGS/bed-$shape-$nx-$nz-settle.txt" 2>&1
+  grep -E "^Loop time|^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-$shape-$nx-$nz-settle.txt" | sed "s/^/settle $shape: /"
+  for rep in 1 2 3; do
+    "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" -var in "$rst" \
+      -var radius "$r" -var measure "$measure" > "$LOGS/bed-$shape-$nx-$nz-measure$rep.txt" 2>&1
+    grep -E "^Loop time" "$LOGS/bed-$shape-$nx-$nz-measure$rep.txt" | awk -v s="$shape" \
+      '{printf "measure %s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, $12, $9, $4, $12*$9/$4}'
+  done
+  grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-$shape-$nx-$nz-measure3.txt" | sed "s/^/measure $shape: /"
+  rm -f "$rst"
+done 2>&1 | tee "$LOGS/bench-summary.txt"
