@@ -3,7 +3,8 @@
 against LAMMPS pair_style granular (hooke) spheres of the same count and volume in the same box.
 
   python3 bench/bed_cpu/run_bench.py [--shapes cube,sphenome,...] [--ranks 1,2] [--repeats 3]
-                                     [--settle 30000] [--measure 2000] [--work DIR]
+                                     [--settle 30000] [--measure 2000] [--work DIR] [--reuse]
+  build/venv/bin/python bench/bed_cpu/run_bench.py --plot-only     # the PNG (needs matplotlib)
 
 Settles each bed once (in.settle_*; restart kept in --work), then times --measure steps of the settled
 bed --repeats times per rank count (in.measure_*). Rate = atoms * steps / LAMMPS loop time; the table
@@ -28,7 +29,7 @@ RADIUS = {  # bounding radius at 0.125 cm^3 (poly-shape SHAPE --volume 1.25e-7)
     "sphenome": 0.0052705269063011307, "hexp": 0.008336861699178303, "crossp": 0.0084059152886253839,
     "sphere": 0.0031017524544970001}
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", re.M)
-KE = re.compile(r"^\s+\d+\s+\d+\s+([0-9.eE+-]+)\s*$", re.M)
+KE = re.compile(r"^[ \t]+\d+[ \t]+\d+[ \t]+([0-9.eE+-]+)(?:[ \t]+\S+)*[ \t]*$", re.M)
 
 
 def lmp(args, np_, cwd):
@@ -49,6 +50,36 @@ def loop_rate(out):
     return atoms * steps / t, atoms
 
 
+def plot(rows, ranks, res_dir):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(8, 4))
+        names = list(dict.fromkeys(r["case"] for r in rows))
+        for j, np_ in enumerate(ranks):
+            sel = [next(r for r in rows if r["case"] == c and r["ranks"] == np_) for c in names]
+            ax.bar([i + 0.4 * j for i in range(len(names))], [r["particle_steps_per_s"] for r in sel], 0.4,
+                   yerr=[r["sd"] for r in sel], label=f"{np_} MPI rank(s)")
+        ax.set_xticks([i + 0.2 for i in range(len(names))])
+        ax.set_xticklabels(names, rotation=30)
+        ax.set_ylabel("particle-steps / s")
+        ax.set_yscale("log")
+        ax.set_title("Settled bed, CPU")
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(os.path.join(res_dir, "bed_cpu.png"), dpi=120)
+    except ImportError:
+        print("bench: matplotlib not available, no plot")
+
+
+def plot_only(res_dir):
+    with open(os.path.join(res_dir, "bed_cpu.csv")) as f:
+        rows = [dict(r, ranks=int(r["ranks"]), particle_steps_per_s=float(r["particle_steps_per_s"]),
+                     sd=float(r["sd"])) for r in csv.DictReader(f)]
+    plot(rows, sorted({r["ranks"] for r in rows}), res_dir)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--shapes", default="cube,ttet,biluna,sphenome,hexp,crossp,sphere")
@@ -59,10 +90,14 @@ def main():
     ap.add_argument("--nx", type=int, default=7)
     ap.add_argument("--nz", type=int, default=41)
     ap.add_argument("--work", default=os.path.join(REPO, "build", "bench-bed-cpu"))
+    ap.add_argument("--reuse", action="store_true", help="reuse settled restarts already in --work")
+    ap.add_argument("--plot-only", action="store_true", help="redraw results/bed_cpu.png from the CSV")
     a = ap.parse_args()
-    os.makedirs(a.work, exist_ok=True)
     res_dir = os.path.join(HERE, "results")
     os.makedirs(res_dir, exist_ok=True)
+    if a.plot_only:
+        return plot_only(res_dir)
+    os.makedirs(a.work, exist_ok=True)
     # Every bed: an nx*nx*nz lattice of pitch 2.05 R (R = the shape's bounding radius), so the count is
     # the same for all shapes; the spheres baseline fills the cube bed's box (same count, volume, box).
     # hexp and crossp beds are wider than the cube's (R is ~2x), hence lower.
@@ -74,7 +109,9 @@ def main():
     for k, case in enumerate(cases, 1):
         rst = os.path.join(a.work, f"{case}.restart")
         t0 = time.time()
-        if case == "spheres_granular":
+        if a.reuse and os.path.exists(rst):
+            out = ""
+        elif case == "spheres_granular":
             out = lmp(["-in", os.path.join(HERE, "in.settle_spheres"), "-var", "pitch", repr(pitch),
                        "-var", "settle", str(a.settle), "-var", "out", rst] + size, 1, a.work)
         else:
@@ -82,9 +119,10 @@ def main():
             out = lmp(["-in", os.path.join(HERE, "in.settle_polyhedra"), "-var", "shape", case,
                        "-var", "radius", repr(r), "-var", "settle", str(a.settle), "-var", "out", rst]
                       + size, 1, a.work)
-        ke = KE.findall(out)
-        print(f"[{k}/{len(cases)}] {case}: settled in {time.time() - t0:.0f} s, final KE {ke[-1] if ke else '?'} J",
-              flush=True)
+        # kinetic energy on the last thermo line of the settle run (the line before "Loop time")
+        ke = [m.group(1) for m in KE.finditer(out.split("Loop time")[0])] if "Loop time" in out else []
+        print(f"[{k}/{len(cases)}] {case}: settled in {time.time() - t0:.0f} s" +
+              (f", final KE {ke[-1]} J" if ke else " (restart reused)" if not out else ""), flush=True)
         for np_ in ranks:
             rates = []
             for _ in range(a.repeats):
@@ -126,26 +164,7 @@ def main():
         for r in rows:
             f.write(f"| {r['case']} | {r['ranks']} | {r['atoms']} | {r['particle_steps_per_s']:.4g} | "
                     f"{r['sd']:.2g} | {r['cost_vs_spheres']:.2f} |\n")
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(8, 4))
-        names = list(dict.fromkeys(r["case"] for r in rows))
-        for j, np_ in enumerate(ranks):
-            sel = [next(r for r in rows if r["case"] == c and r["ranks"] == np_) for c in names]
-            ax.bar([i + 0.4 * j for i in range(len(names))], [r["particle_steps_per_s"] for r in sel], 0.4,
-                   yerr=[r["sd"] for r in sel], label=f"{np_} MPI rank(s)")
-        ax.set_xticks([i + 0.2 for i in range(len(names))])
-        ax.set_xticklabels(names, rotation=30)
-        ax.set_ylabel("particle-steps / s")
-        ax.set_yscale("log")
-        ax.set_title("Settled bed, CPU")
-        ax.legend()
-        fig.tight_layout()
-        fig.savefig(os.path.join(res_dir, "bed_cpu.png"), dpi=120)
-    except ImportError:
-        print("bench: matplotlib not available, no plot")
+    plot(rows, ranks, res_dir)
     print(f"bench: wrote {res_dir}/bed_cpu.md")
 
 
