@@ -137,7 +137,9 @@ void PolyhedronContactGather::finish_row(PolyhedronContactRow &r, const double *
   r.theta_i = pcore::contact_angle_deg(di, up);
   r.theta_j = pcore::contact_angle_deg(dj, up);
   r.heatflow = 0.0;
-  if (heat) {
+  // the heat fix conducts only between atoms of its own group
+  const int *mask = atom->mask;
+  if (heat && (mask[r.i] & heat->groupbit) && (mask[r.j] & heat->groupbit)) {
     const double h = heat->conductance(atom->type[r.i], atom->type[r.j], r.area);
     r.heatflow = pcore::heat_flow(h, avec->temperature[r.i], avec->temperature[r.j]);
   }

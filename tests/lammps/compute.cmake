@@ -13,7 +13,7 @@ set(COMPUTE_STATS_EXPECT --expect "^COUNTS 27 7 4 6 158 6 3 7$" --expect "^LATTI
   --expect "^STACK_OK" --expect "^SQUARE_OK" --expect "^PERATOM_OK")
 deck_test(lammps.compute.contact_stats ARGS ${COMPUTE_STATS_EXPECT}
   -- -in ${DECKS}/compute_contact_stats.in ${VARS})
-deck_test(lammps.compute.contact_heatflow ARGS --expect "^HEATFLOW_OK"
+deck_test(lammps.compute.contact_heatflow ARGS --expect "^HEATFLOW_OK" --expect "^HEATFLOW_GROUP_OK"
   -- -in ${DECKS}/compute_contact_heat.in ${VARS})
 deck_test(lammps.compute.contact_pair_vs_self ARGS --expect "^NC_PAIR [1-9]" --expect "^NC_CROSSP 1$" --expect "^SOURCES auto=1 pair=1 self=2$"
   --same SAME_NC --same SAME_COL1 --same SAME_COL2 --same SAME_COL3 --same SAME_COL4 --same SAME_COL5
