@@ -695,6 +695,14 @@ void FixHDF5Polyhedron::write_xdmf()
     return fmt::format("        <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n          {}\n"
                        "        </Attribute>\n", basename_of(name), atype, item(fr, name, n, ncols, ntype, prec));
   };
+  // one uniform grid of a frame: time, n vertices placed at the 3-column dataset `where`
+  auto grid_head = [&](const char *kind, const std::string &fr, double time, bigint n, const char *where) {
+    return fmt::format("      <Grid Name=\"{}_{}\" GridType=\"Uniform\">\n"
+                       "        <Time Value=\"{:.17g}\"/>\n"
+                       "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n"
+                       "        <Geometry GeometryType=\"XYZ\">\n          {}\n        </Geometry>\n",
+                       kind, fr, time, n, item(fr, where, n, 3, "Float", 8));
+  };
   std::string s = "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
                   "<Xdmf Version=\"2.0\">\n  <Domain>\n";
   s += "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -702,11 +710,7 @@ void FixHDF5Polyhedron::write_xdmf()
     if (fi.natoms == 0) continue;    // XDMF readers reject zero-size grids
     const std::string fr = frame_name(fi.step);
     const bigint n = fi.natoms;
-    s += fmt::format("      <Grid Name=\"particles_{}\" GridType=\"Uniform\">\n", fr);
-    s += fmt::format("        <Time Value=\"{:.17g}\"/>\n", fi.time);
-    s += fmt::format("        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", n);
-    s += fmt::format("        <Geometry GeometryType=\"XYZ\">\n          {}\n        </Geometry>\n",
-                     item(fr, "x", n, 3, "Float", 8));
+    s += grid_head("particles", fr, fi.time, n, "x");
     s += attribute(fr, "id", "Scalar", n, 1, "Int", 8);
     s += attribute(fr, "type", "Scalar", n, 1, "Int", 4);
     s += attribute(fr, "image", "Vector", n, 3, "Int", 4);
@@ -724,11 +728,7 @@ void FixHDF5Polyhedron::write_xdmf()
       if (fi.ncontacts == 0) continue;
       const std::string fr = frame_name(fi.step);
       const bigint n = fi.ncontacts;
-      s += fmt::format("      <Grid Name=\"contacts_{}\" GridType=\"Uniform\">\n", fr);
-      s += fmt::format("        <Time Value=\"{:.17g}\"/>\n", fi.time);
-      s += fmt::format("        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", n);
-      s += fmt::format("        <Geometry GeometryType=\"XYZ\">\n          {}\n        </Geometry>\n",
-                       item(fr, "contacts/centroid", n, 3, "Float", 8));
+      s += grid_head("contacts", fr, fi.time, n, "contacts/centroid");
       s += attribute(fr, "contacts/i", "Scalar", n, 1, "Int", 8);
       s += attribute(fr, "contacts/j", "Scalar", n, 1, "Int", 8);
       s += attribute(fr, "contacts/volume", "Scalar", n, 1, "Float", 8);

@@ -191,6 +191,12 @@ FixHeatPolyhedron::FixHeatPolyhedron(LAMMPS *lmp, int narg, char **arg) :
   nbound = (int) bound_kind.size();
   qflow.assign(nbound, 0.0);
   qcum.assign(nbound, 0.0);
+  qlocal.assign(nbound > 0 ? nbound : 1, 0.0);
+  // boundary index b of each fixed group / plate (the fix vector's order is the command line's)
+  fixed_bound.assign(fixed.size(), 0);
+  plate_bound.assign(plates.size(), 0);
+  for (int b = 0; b < nbound; b++)
+    (bound_kind[b] == BOUND_FIXED ? fixed_bound : plate_bound)[bound_index[b]] = b;
 
   scalar_flag = 1;
   extscalar = 1;
@@ -574,10 +580,8 @@ void FixHeatPolyhedron::heat_step(bool update_t)
   const int *mask = atom->mask;
   for (int i = 0; i < nall; i++) hf[i] = 0.0;
 
-  std::vector<double> qloc(nbound > 0 ? nbound : 1, 0.0);
-  std::vector<int> fixed_bound(fixed.size()), plate_bound(plates.size());
-  for (int b = 0; b < nbound; b++)
-    (bound_kind[b] == BOUND_FIXED ? fixed_bound : plate_bound)[bound_index[b]] = b;
+  std::vector<double> &qloc = qlocal;
+  for (double &q : qloc) q = 0.0;
 
   for (const Link &l : links) {
     const double dq = pcore::heat_flow(l.h, temp[l.i], temp[l.j]);    // into i

@@ -105,6 +105,8 @@ class FixHeatPolyhedron : public Fix {
 
   std::vector<double> qflow;    // heat flow into the bed through each boundary (last evaluation)
   std::vector<double> qcum;     // time integral of qflow since the fix was defined (restart state)
+  std::vector<double> qlocal;   // this rank's share of qflow (scratch of heat_step)
+  std::vector<int> fixed_bound, plate_bound;    // boundary index of each fixed group / plate
   double stab_number;           // dt_th * max D
   double nrattlers;             // free particles not connected to a boundary (last steady solve)
   double ncontacts;             // conducting particle pairs (global)

@@ -8,6 +8,14 @@
 #define PCORE_FN inline
 #endif
 
+// Host builds: the per-face clipping helpers are forced inline into the kernels (gcc otherwise
+// outlines them; each call costs more than their loop bodies for the small polygons of a contact).
+#if defined(__GNUC__) && !defined(__CUDACC__)
+#define PCORE_KERNEL_INLINE __attribute__((always_inline))
+#else
+#define PCORE_KERNEL_INLINE
+#endif
+
 namespace pcore {
 constexpr int kMaxVerts = 32;   // vertices of one convex piece
 constexpr int kMaxFaces = 32;   // faces of one convex piece (<= 32: face sets are 32-bit masks)

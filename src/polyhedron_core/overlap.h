@@ -30,14 +30,6 @@
 #include "polyhedron_core/polygon.h"
 #include "polyhedron_core/shape.h"
 
-// Host builds: the per-face clipping helpers are forced inline into the kernel (gcc otherwise
-// outlines them; each call costs more than their loop bodies for the small polygons of a contact).
-#if defined(__GNUC__) && !defined(__CUDACC__)
-#define PCORE_KERNEL_INLINE __attribute__((always_inline))
-#else
-#define PCORE_KERNEL_INLINE
-#endif
-
 namespace pcore {
 
 // x_rel = R_A^T (x_B - x_A), q_rel = conj(q_A) q_B: B's pose seen from A's body frame.
@@ -144,13 +136,7 @@ PCORE_FN PCORE_KERNEL_INLINE int clip_face_first(const Convex& X, int f, const V
     const int i = X.loop[k];
     const double dc = dg[i];
     if ((dp < 0.0 && dc > 0.0) || (dp > 0.0 && dc < 0.0)) {
-      // interpolate from the inside vertex to the outside one (canonical: same bits for both faces)
-      const Vec3& pin = dp < 0.0 ? verts[ip] : verts[i];
-      const Vec3& pout = dp < 0.0 ? verts[i] : verts[ip];
-      const double din = dp < 0.0 ? dp : dc;
-      const double dout = dp < 0.0 ? dc : dp;
-      const double t = din / (din - dout);
-      out[nout++] = pin + (pout - pin) * t;
+      out[nout++] = clip_edge_point(verts[ip], dp, verts[i], dc);
     }
     if (dc <= 0.0) out[nout++] = verts[i];
     ip = i;

@@ -13,6 +13,18 @@ namespace pcore {
 // for classification, so a vertex classified in a table and again in the clipper gets the same sign.
 PCORE_FN double plane_dist(const Vec3& n, double d, const Vec3& p) { return n.x * p.x + n.y * p.y + n.z * p.z - d; }
 
+// The point where edge (pa, pb) crosses the plane, from signed distances da, db of opposite signs.
+// Interpolated from the inside vertex to the outside one, so both faces sharing the edge get the same
+// bits whatever their loop direction (the clipper and overlap.h's first clip both use it).
+PCORE_FN PCORE_KERNEL_INLINE Vec3 clip_edge_point(const Vec3& pa, double da, const Vec3& pb, double db) {
+  const Vec3& pin = da < 0.0 ? pa : pb;
+  const Vec3& pout = da < 0.0 ? pb : pa;
+  const double din = da < 0.0 ? da : db;
+  const double dout = da < 0.0 ? db : da;
+  const double t = din / (din - dout);
+  return pin + (pout - pin) * t;
+}
+
 // Sutherland-Hodgman against the half-space n.x <= d. Returns the output count (0 = empty), or -1
 // when no vertex is strictly outside (nothing to clip; out is untouched). out must hold nin + 1 points.
 PCORE_FN int clip_polygon(const Vec3* in, int nin, Vec3* out, const Vec3& n, double d) {
@@ -31,13 +43,7 @@ PCORE_FN int clip_polygon(const Vec3* in, int nin, Vec3* out, const Vec3& n, dou
   for (int i = 0; i < nin; ++i) {
     const double dp = dist[ip], dc = dist[i];
     if ((dp < 0.0 && dc > 0.0) || (dp > 0.0 && dc < 0.0)) {
-      // interpolate from the inside vertex to the outside one (canonical: same bits for both faces)
-      const Vec3& pin = dp < 0.0 ? in[ip] : in[i];
-      const Vec3& pout = dp < 0.0 ? in[i] : in[ip];
-      const double din = dp < 0.0 ? dp : dc;
-      const double dout = dp < 0.0 ? dc : dp;
-      const double t = din / (din - dout);
-      out[nout++] = pin + (pout - pin) * t;
+      out[nout++] = clip_edge_point(in[ip], dp, in[i], dc);
     }
     if (dc <= 0.0) out[nout++] = in[i];
     ip = i;
