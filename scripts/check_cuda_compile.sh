@@ -65,10 +65,14 @@ if [[ -f "$LMPSRC/STUBS/mpi.h" ]]; then INC+=(-I"$LMPSRC/STUBS")
 elif command -v mpicxx > /dev/null; then read -r -a _mpi <<< "$(mpicxx --showme:compile 2>/dev/null || mpicxx -compile_info | cut -d" " -f2-)"; INC+=("${_mpi[@]}")
 else echo "check_cuda_compile: no mpi.h (neither LAMMPS STUBS nor mpicxx)" >&2; exit 1; fi
 # as the plugin (src/CMakeLists.txt) and Kokkos's CUDA target (nvcc_wrapper, lambdas, sm_90)
-FLAGS=(-std=c++17 -O2 -arch=sm_90 -extended-lambda -Wext-lambda-captures-this
+FLAGS=(-std=c++17 -O2 -arch=sm_90 -expt-extended-lambda -Wext-lambda-captures-this
        -DLAMMPS_SMALLBIG -DLAMMPS_EXCEPTIONS -DLMP_KOKKOS -DLMP_PLUGIN -DKOKKOS_DEPENDENCE -DOMPI_SKIP_MPICXX -DMPICH_SKIP_MPICXX
        -DPOLYHEDRON_VERSION=\"check\" -DPOLYHEDRON_GIT=\"check\" -DPOLYHEDRON_HAVE_KOKKOS_STYLES)
 mapfile -t SOURCES < <(ls "$REPO"/src/*/*_kokkos.cpp 2>/dev/null; echo "$REPO/src/plugin/polyhedron_plugin.cpp")
+# POLYHEDRON_CUDA_CHECK_ONLY=REGEX: only the sources matching it (a quick check of one edited file)
+if [[ -n "${POLYHEDRON_CUDA_CHECK_ONLY:-}" ]]; then
+  mapfile -t SOURCES < <(printf '%s\n' "${SOURCES[@]}" | grep -E "$POLYHEDRON_CUDA_CHECK_ONLY")
+fi
 echo "check_cuda_compile: ${#SOURCES[@]} sources, $JOBS jobs"
 export WRAP WORK REPO
 printf '%s\n' "${SOURCES[@]}" | xargs -P "$JOBS" -I{} bash -c '

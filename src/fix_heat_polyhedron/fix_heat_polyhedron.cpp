@@ -283,9 +283,8 @@ double FixHeatPolyhedron::cp_of(int type) const
 
 double FixHeatPolyhedron::conductance(int itype, int jtype, double area) const
 {
-  const double li = lambda_of(itype), lj = lambda_of(jtype);
-  const double lij = (li == lj) ? li : pcore::harmonic_mean(li, lj);
-  return pcore::contact_conductance(alpha_pair[itype * (atom->ntypes + 1) + jtype], lij, area);
+  return pcore::contact_conductance(alpha_pair[itype * (atom->ntypes + 1) + jtype],
+                                    pcore::pair_conductivity(lambda_of(itype), lambda_of(jtype)), area);
 }
 
 double FixHeatPolyhedron::heat_capacity(int i) const
@@ -419,7 +418,7 @@ void FixHeatPolyhedron::build_links()
   // count each contact once: with newton off a contact with a ghost is listed by both ranks
   bigint n = 0, nall;
   const tagint *tag = atom->tag;
-  for (const Link &l : links) n += (links_newton || l.j < atom->nlocal || tag[l.i] < tag[l.j]);
+  for (const Link &l : links) n += polyhedron::counted_once(links_newton, l.j, atom->nlocal, tag[l.i], tag[l.j]);
   MPI_Allreduce(&n, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   ncontacts = (double) nall;
   links_nbuild = neighbor->lastcall;
@@ -543,8 +542,14 @@ void FixHeatPolyhedron::check_stability()
   for (int i = 0; i < nlocal; i++) {
     if (!is_free(mask[i])) continue;
     const double d = sh[i] / heat_capacity(i);
-    if (d > dmax || (d == dmax && d > 0.0 && (tmax == 0 || atom->tag[i] < tmax))) dmax = d, tmax = atom->tag[i];
+    if (pcore::larger_diffusivity(d, atom->tag[i], dmax, tmax)) dmax = d, tmax = atom->tag[i];
   }
+  report_stability(dmax, tmax);
+}
+
+// The stability number and the check's message from each rank's largest D (and its lowest atom tag).
+void FixHeatPolyhedron::report_stability(double dmax, tagint tmax)
+{
   double dall;
   MPI_Allreduce(&dmax, &dall, 1, MPI_DOUBLE, MPI_MAX, world);
   bigint tme = (dmax == dall && dall > 0.0) ? (bigint) tmax : MAXBIGINT, tall;
@@ -611,9 +616,15 @@ void FixHeatPolyhedron::heat_step(bool update_t)
       if (is_free(mask[i])) temp[i] = pcore::temperature_step(temp[i], hf[i], dt, heat_capacity(i));
     forward({temp});    // temperature is not in the atom style's per-step forward comm
   }
-  if (nbound > 0) MPI_Allreduce(qloc.data(), qflow.data(), nbound, MPI_DOUBLE, MPI_SUM, world);
+  reduce_boundary_flows(update_t);
+}
+
+// The boundary flows of all ranks (qlocal -> qflow) and, after a step, their time integrals.
+void FixHeatPolyhedron::reduce_boundary_flows(bool update_t)
+{
+  if (nbound > 0) MPI_Allreduce(qlocal.data(), qflow.data(), nbound, MPI_DOUBLE, MPI_SUM, world);
   if (update_t)
-    for (int b = 0; b < nbound; b++) qcum[b] += dt * qflow[b];
+    for (int b = 0; b < nbound; b++) qcum[b] += dt_thermal() * qflow[b];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -128,15 +128,19 @@ class FixHeatPolyhedron : public Fix {
   int fixed_of(int mask) const;    // index of the fixed group of an atom, -1 when free
   bool is_free(int mask) const { return (mask & groupbit) && fixed_of(mask) < 0; }
 
-  void apply_fixed_temperatures();
-  void build_links();
+  // virtual: heat/polyhedron/kk keeps the links and marches on the Kokkos device, and wraps the host
+  // paths (fixed temperatures, steady solve, energy) in host syncs
+  virtual void apply_fixed_temperatures();
+  virtual void build_links();
   void build_links_from_pair();
   void build_links_own();
   void build_plate_links();
-  void check_stability();
-  void heat_step(bool update_t);
-  void steady_solve();
-  double total_energy();
+  virtual void check_stability();
+  void report_stability(double dmax, tagint tmax);
+  virtual void heat_step(bool update_t);
+  void reduce_boundary_flows(bool update_t);
+  virtual void steady_solve();
+  virtual double total_energy();
 };
 
 }    // namespace LAMMPS_NS

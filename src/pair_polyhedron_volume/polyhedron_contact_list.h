@@ -6,7 +6,16 @@
 #ifndef POLYHEDRON_CONTACT_LIST_H
 #define POLYHEDRON_CONTACT_LIST_H
 
+#include "polyhedron_core/config.h"
+
 namespace polyhedron {
+
+// A contact of owned atom i with atom j (owned when j < nlocal) counts once over all ranks when the
+// list holds each contact once (newton) or j is owned, or else on the rank of the lower tag.
+PCORE_FN bool counted_once(int newton, int j, int nlocal, long long tag_i, long long tag_j)
+{
+  return newton || j < nlocal || tag_i < tag_j;
+}
 
 struct ContactRecord {
   int i, j;              // local atom indices: i owned, j owned or ghost (the neighbour-list order)

@@ -25,7 +25,6 @@
 using namespace LAMMPS_NS;
 
 namespace {
-constexpr int kMaxPairs = pcore::kMaxPieces * pcore::kMaxPieces;
 constexpr int H = pcore::kLawHistory;
 }    // namespace
 
@@ -69,7 +68,8 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::candidates(c
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
-KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::operator()(const int c, EV_FLOAT &ev) const
+template <int MAXPC>
+KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const int c, EV_FLOAT &ev) const
 {
   const int i = cand(c, 0), jj = cand(c, 1);
   const int j = neighbors(i, jj) & NEIGHMASK;
@@ -83,8 +83,8 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::operator()(c
                        pcore::Quat{quat(a, 0), quat(a, 1), quat(a, 2), quat(a, 3)}};
   const pcore::Pose pb{pcore::Vec3{x(b, 0), x(b, 1), x(b, 2)},
                        pcore::Quat{quat(b, 0), quat(b, 1), quat(b, 2), quat(b, 3)}};
-  pcore::PieceContact pc[kMaxPairs];
-  const int npc = pcore::overlap_pieces(sa, pa, sb, pb, pc, kMaxPairs);
+  pcore::PieceContact pc[MAXPC];
+  const int npc = pcore::overlap_pieces(sa, pa, sb, pb, pc, MAXPC);
   if (npc == 0) {
     touch(i, jj) = 0;
     if (update_history) zero_history(i, jj);
@@ -389,7 +389,11 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
 
   // kernel 2: the pairs
   EV_FLOAT ev;
-  if (ncand > 0) Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, ncand), k, ev);
+  typedef PairPolyhedronVolumeKernel<DeviceType> K;
+  if (ncand > 0 && npiece_max == 1)
+    Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagConvex>(0, ncand), k, ev);
+  else if (ncand > 0)
+    Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagPieces>(0, ncand), k, ev);
 
   fix_historyKK->k_firstflag.template modify<DeviceType>();
   fix_historyKK->k_firstvalue.template modify<DeviceType>();
@@ -446,6 +450,18 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::fill_ho
   contacts.n = (int) records.size();
   contacts.newton = (int) rec_newton;
   contacts.rec = records.empty() ? nullptr : records.data();
+}
+
+template <class DeviceType>
+bool PairPolyhedronVolumeKokkos<DeviceType>::device_records(Kokkos::View<double **, Kokkos::LayoutRight, DeviceType> &rec,
+                                                            int &n, int &newton)
+{
+  want_records = 1;
+  if (rec_step < 0 || rec_step != update->ntimestep) return false;
+  rec = d_rec;
+  n = rec_n;
+  newton = (int) rec_newton;
+  return true;
 }
 
 template <class DeviceType> void *PairPolyhedronVolumeKokkos<DeviceType>::extract(const char *str, int &dim)

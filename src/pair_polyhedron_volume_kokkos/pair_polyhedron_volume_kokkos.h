@@ -83,8 +83,16 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
 
   // scan over ilist: bounding-sphere candidates, compacted; rejected neighbours lose their history
   KOKKOS_INLINE_FUNCTION void candidates(const int ii, int &offset, const bool final) const;
-  // one candidate pair
-  KOKKOS_INLINE_FUNCTION void operator()(const int c, EV_FLOAT &ev) const;
+  // one candidate pair; MAXPC = room for piece-pair contacts (1 when every shape is convex: the
+  // kernel's local-memory stack shrinks by the 63 unused PieceContact entries, ~9.6 KB per thread)
+  template <int MAXPC> KOKKOS_INLINE_FUNCTION void pair(const int c, EV_FLOAT &ev) const;
+  struct TagConvex {};
+  struct TagPieces {};
+  KOKKOS_INLINE_FUNCTION void operator()(TagConvex, const int c, EV_FLOAT &ev) const { pair<1>(c, ev); }
+  KOKKOS_INLINE_FUNCTION void operator()(TagPieces, const int c, EV_FLOAT &ev) const
+  {
+    pair<pcore::kMaxPieces * pcore::kMaxPieces>(c, ev);
+  }
 
   KOKKOS_INLINE_FUNCTION void zero_history(int i, int jj) const
   {
@@ -118,6 +126,11 @@ template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhe
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
   double memory_usage() override;
+
+  // The device contact records of the last compute (kPPVRecord doubles per candidate; rec(c, 2) = V
+  // = 0: no contact) for fix heat/polyhedron/kk, when they are of the current step; also turns the
+  // recording on for the following steps.
+  bool device_records(Kokkos::View<double **, Kokkos::LayoutRight, DeviceType> &rec, int &n, int &newton);
 
  protected:
   class AtomVecPolyhedronKokkos *avecKK;

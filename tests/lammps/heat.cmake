@@ -1,23 +1,43 @@
 # fix heat/polyhedron (issue #4): contact conduction, plates, fixed groups, frozen / subcycled marching,
 # steady solve, stability check, MPI. Decks in decks/heat_*.in; each prints tagged lines with the
 # measured error against an analytic or exact discrete reference and an *_OK tag when within tolerance.
-deck_test(lammps.heat.two_cubes ARGS
+# heat_test(NAME [LABELS ..] [KKVARS ..] ARGS ...): lammps.heat.NAME, and with the /kk styles built
+# kokkos.heat.NAME: the same deck and expectations through fix heat/polyhedron/kk (-sf kk; one OpenMP
+# thread, or the GPU), KKVARS appended to its deck arguments.
+if(LAMMPS_KOKKOS_CUDA)
+  set(HEAT_KK_ARGS -k on g 1 -sf kk -pk kokkos neigh half newton off)
+else()
+  set(HEAT_KK_ARGS -k on t 1 -sf kk -pk kokkos neigh half newton off)
+endif()
+function(heat_test name)
+  cmake_parse_arguments(T "" "" "LABELS;KKVARS;ARGS" ${ARGN})
+  deck_test(lammps.heat.${name} LABELS "${T_LABELS}" ARGS ${T_ARGS})
+  if(POLYHEDRON_KOKKOS)
+    list(FIND T_ARGS "--" pos)
+    math(EXPR pos "${pos} + 1")
+    list(INSERT T_ARGS ${pos} ${HEAT_KK_ARGS})
+    deck_test(kokkos.heat.${name} LABELS "kokkos;${T_LABELS}" ARGS --expect "fix heat/polyhedron/kk: links from"
+      ${T_ARGS} ${T_KKVARS})
+  endif()
+endfunction()
+
+heat_test(two_cubes ARGS
   --expect "^TWO_DISCRETE_OK" --expect "^TWO_CONTINUOUS_OK" --expect "^TWO_ENERGY_OK" --expect "^TWO_STABILITY_OK"
   -- -in ${DECKS}/heat_two_cubes.in ${VARS})
-deck_test(lammps.heat.stack ARGS
+heat_test(stack ARGS
   --expect "^STACK_MARCH_OK" --expect "^STACK_ENERGY_OK" --expect "^STACK_STEADY_OK" --expect "^STACK_FLOWS_OK"
   --expect "steady state of 4 connected free particles \\(1 rattlers"
   -- -in ${DECKS}/heat_stack.in ${VARS})
-deck_test(lammps.heat.plate ARGS
+heat_test(plate ARGS
   --expect "^PLATE_FLOW0_OK" --expect "^PLATE_DISCRETE_OK" --expect "^PLATE_CONTINUOUS_OK" --expect "^PLATE_INTEGRAL_OK"
   -- -in ${DECKS}/heat_plate.in ${VARS})
-deck_test(lammps.heat.every ARGS
+heat_test(every ARGS
   --same EVERY_T2 --same EVERY_T3 --same EVERY_T4 --same EVERY_QTOP --same EVERY_QBOT
   --same EVERY_INTEGRAL_TOP --same EVERY_BETWEEN
   -- -in ${DECKS}/heat_every.in ${VARS})
 # solid block (SPEC §2.1/§5) at 4 x 4 x 12 cubes: steady ETC = alpha lambda 12/11, transient = exact
 # discrete chain solution (1e-8); the continuum Fourier deviation is printed (few layers: ~1 % early)
-deck_test(lammps.heat.block ARGS
+heat_test(block ARGS
   --expect "^BLOCK_STEADY_OK" --expect "^BLOCK_BALANCE_OK"
   --expect "^BLOCK_DISCRETE_OK 10$" --expect "^BLOCK_DISCRETE_OK 50$" --expect "^BLOCK_DISCRETE_OK 150$"
   -- -in ${DECKS}/heat_block.in ${VARS})
@@ -40,7 +60,7 @@ deck_test(lammps.heat.block_paper LABELS long ARGS
      -var n3 6640 -var fourier_tol 0.01)
 
 # thermal time step check: warnings that let the run go on
-deck_test(lammps.heat.dt_oscillating_warns ARGS
+heat_test(dt_oscillating_warns ARGS
   --expect "WARNING: fix heat/polyhedron: thermal time step 0\\.6 is above 1/max D = 0\\.5180625 \\(max D = 1\\.93026903124622[0-9]* 1/s at atom 1\\): stable up to 2/max D = 1\\.036125"
   --expect "^DT_DONE"
   -- -in ${DECKS}/heat_bad_input.in ${VARS} -var case dt_oscillating)
@@ -91,7 +111,7 @@ endif()
 # (contacts own): same contacts, temperatures, flows and stability number (--same, 1e-12)
 set(PAIRCMP_SAME --same PAIRCMP_CONTACTS --same PAIRCMP_T20 --same PAIRCMP_T23 --same PAIRCMP_T44
   --same PAIRCMP_QPLATE --same PAIRCMP_QBOT --same PAIRCMP_QTOP --same PAIRCMP_STAB)
-deck_test(lammps.heat.pair_vs_own ARGS ${PAIRCMP_SAME} --count "1:^PAIRCMP_CONTACTS 36 36"
+heat_test(pair_vs_own KKVARS -var newt off ARGS ${PAIRCMP_SAME} --count "1:^PAIRCMP_CONTACTS 36 36"
   -- -in ${DECKS}/heat_pair_compare.in ${VARS})
 if(LAMMPS_WITH_MPI)
   foreach(newt on off)
@@ -108,9 +128,9 @@ deck_test(lammps.heat.restart_continue ARGS --identical HEAT_STATE
 
 # compound shapes: A_c = sum over piece pairs |S_kl| (two stacked crossp: 5 w^2), own list and pair list
 foreach(src own pair)
-  deck_test(lammps.heat.compound_crossp_${src} ARGS --expect "^COMPOUND_H_OK" --expect "^COMPOUND_DECAY_OK"
+  heat_test(compound_crossp_${src} ARGS --expect "^COMPOUND_H_OK" --expect "^COMPOUND_DECAY_OK"
     -- -in ${DECKS}/heat_compound.in ${VARS} -var src ${src})
 endforeach()
 
 # alpha/pair overrides alpha for one pair of types; other pairs keep the global alpha
-deck_test(lammps.heat.alpha_pair ARGS --expect "^ALPHA_PAIR_OK$" -- -in ${DECKS}/heat_alpha_pair.in ${VARS})
+heat_test(alpha_pair ARGS --expect "^ALPHA_PAIR_OK$" -- -in ${DECKS}/heat_alpha_pair.in ${VARS})

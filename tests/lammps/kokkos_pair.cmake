@@ -13,17 +13,23 @@ set(KK_DECK ${DECKS}/kokkos_pair_bed.in)
 set(KK_USED --expect "pair polyhedron/volume/kk, perpetual" --expect "^SOURCE 1$")
 
 # bed: cubes, energy form; compound: crossp + cubes (piece-pair history slots); box: the bed between
-# fix wall/polyhedron zlo/zhi walls, i.e. fix wall/polyhedron/kk too (dense: > 8 contacts per atom)
-foreach(c bed compound box)
+# fix wall/polyhedron zlo/zhi walls, i.e. fix wall/polyhedron/kk too (dense: > 8 contacts per atom);
+# heat: the box with fix heat/polyhedron(/kk) on the pair's contacts, a plate and a fixed group
+foreach(c bed compound box heat)
   set(_extra)
+  set(_n 14)
   if(c STREQUAL "box")
     set(_extra --expect "style = wall/polyhedron/kk")
+  elseif(c STREQUAL "heat")
+    set(_extra --expect "style = wall/polyhedron/kk" --expect "style = heat/polyhedron/kk"
+      --expect "links from the device contact records of pair polyhedron/volume/kk")
+    set(_n 18)
   endif()
   deck_test(lammps.kokkos_pair_${c}_cpu LABELS kokkos ARGS --expect "^KKPAIR_REF_WRITTEN ${c}$"
     -- -in ${KK_DECK} ${VARS} -var case ${c} -var mode write)
   set_tests_properties(lammps.kokkos_pair_${c}_cpu PROPERTIES FIXTURES_SETUP kokkos_pair_${c})
   deck_test(lammps.kokkos_pair_${c}_kk LABELS kokkos ARGS
-    --count "14:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED} ${_extra}
+    --count "${_n}:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED} ${_extra}
     -- ${KK_ARGS} newton off -in ${KK_DECK} ${VARS} -var case ${c} -var mode compare)
   set_tests_properties(lammps.kokkos_pair_${c}_kk PROPERTIES FIXTURES_REQUIRED kokkos_pair_${c})
 endforeach()
@@ -47,14 +53,7 @@ deck_test(lammps.kokkos_pair_restitution_face LABELS kokkos ARGS
   --expect "pair polyhedron/volume/kk, perpetual"
   -- ${KK_ARGS1} newton off -in ${DECKS}/pair_restitution_face.in ${VARS})
 
-# fix heat/polyhedron (CPU fix) reading the /kk pair's contact list (made on the host from the device
-# records when the fix asks) against the fix's own neighbour list and kernel calls: same contacts,
-# temperatures, flows and stability number (1e-12), as heat.cmake's lammps.heat.pair_vs_own
-deck_test(lammps.kokkos_pair_heat_contacts LABELS kokkos ARGS
-  --same PAIRCMP_CONTACTS --same PAIRCMP_T20 --same PAIRCMP_T23 --same PAIRCMP_T44 --same PAIRCMP_QPLATE
-  --same PAIRCMP_QBOT --same PAIRCMP_QTOP --same PAIRCMP_STAB --count "1:^PAIRCMP_CONTACTS 36 36"
-  --expect "pair polyhedron/volume/kk, perpetual"
-  -- ${KK_ARGS1} newton off -in ${DECKS}/heat_pair_compare.in ${VARS} -var newt off)
+# (fix heat/polyhedron/kk on the /kk pair's device contact records: heat.cmake's kokkos.heat.* tests)
 
 foreach(w "wall_rest|^REST_OK$" "wall_drop|^RESTITUTION_OK$" "wall_slide|^SLIDE_OK$" "wall_edge|^EDGE45_OK$"
           "wall_energy|^ENERGY_TILTED_OK$" "wall_box|^BOX_OK$" "pair_column|^COLUMN_OK$")
@@ -72,4 +71,10 @@ if(LAMMPS_WITH_MPI)
     --expect "1 by 1 by 2 MPI processor grid" --count "14:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED}
     -- ${KK_ARGS1} newton off -in ${KK_DECK} ${VARS} -var case bed -var mode compare)
   set_tests_properties(lammps.kokkos_pair_bed_kk_np2 PROPERTIES FIXTURES_REQUIRED kokkos_pair_bed)
+  # and with fix heat/polyhedron/kk: temperature forward comm and boundary flows across ranks
+  deck_test(lammps.kokkos_pair_heat_kk_np2 LABELS "kokkos;mpi" ARGS --np 2
+    --expect "1 by 1 by 2 MPI processor grid" --count "18:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED}
+    --expect "links from the device contact records of pair polyhedron/volume/kk"
+    -- ${KK_ARGS1} newton off -in ${KK_DECK} ${VARS} -var case heat -var mode compare)
+  set_tests_properties(lammps.kokkos_pair_heat_kk_np2 PROPERTIES FIXTURES_REQUIRED kokkos_pair_heat)
 endif()
