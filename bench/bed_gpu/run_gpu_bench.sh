@@ -3,15 +3,27 @@
 # the /kk styles on one GPU (-k on g 1 -sf kk -pk kokkos neigh half newton off), after
 # scripts/gpu_build_and_test.sh built everything. Logs and a summary line per case go to $OUT.
 #   bench/bed_gpu/run_gpu_bench.sh [SHAPE NX NZ SETTLE MEASURE]...   (default: cube 30 40 20000 2000)
+# SHAPE spheres: the gran/hooke/history/kk baseline of in.spheres_kk in the cube bed's box (NX*NX*NZ
+# mobile spheres on a frozen layer of NX*NX).
 set -uo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 LOGS="${OUT:-$REPO/build/gpu-logs}"; mkdir -p "$LOGS"
-KK=(-k on g 1 -sf kk -pk kokkos neigh half newton off)
+# KK_ARGS: the accelerator arguments (default: one GPU; e.g. "-k on t 2 -sf kk -pk kokkos neigh half newton off" on a CPU)
+read -r -a KK <<< "${KK_ARGS:--k on g 1 -sf kk -pk kokkos neigh half newton off}"
 declare -A RADIUS=([cube]=0.0043301270189221933 [sphenome]=0.0052705269063011307 [hexp]=0.008336861699178303)
 args=("$@"); [[ ${#args[@]} -eq 0 ]] && args=(cube 30 40 20000 2000)
-nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$LOGS/bench-machine.txt"
+(nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader 2>/dev/null || lscpu | grep "Model name") | tee "$LOGS/bench-machine.txt"
 for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
   shape=${args[k]} nx=${args[k+1]} nz=${args[k+2]} settle=${args[k+3]} measure=${args[k+4]}
+  if [[ $shape == spheres ]]; then    # the baseline: one deck settles and times 3 x MEASURE steps
+    "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_gpu/in.spheres_kk" -var nx "$nx" -var nz "$nz" \
+      -var settle "$settle" -var measure "$measure" > "$LOGS/bed-spheres-$nx-$nz.txt" 2>&1
+    grep -E "^SPHERES_SETTLED" "$LOGS/bed-spheres-$nx-$nz.txt"
+    grep -E "^Loop time" "$LOGS/bed-spheres-$nx-$nz.txt" | tail -n +2 | awk \
+      '{printf "measure spheres: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", $12, $9, $4, $12*$9/$4}'
+    grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-spheres-$nx-$nz.txt" | tail -5 | sed "s/^/measure spheres: /"
+    continue
+  fi
   r=${RADIUS[$shape]}
   rst="$LOGS/$shape-$nx-$nz.restart"
   "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.settle_polyhedra" -var shape "$shape" \
