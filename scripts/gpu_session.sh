@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One device call on the GPU machine (issue #6): build + test (scripts/gpu_build_and_test.sh), the
-# kernels' resource usage (registers, shared memory, spills), then the bed benchmarks given as
+# kernels' resource usage (registers, shared memory, spills), the narrow-phase throughput, then the bed benchmarks given as
 # arguments (bench/bed_gpu/run_gpu_bench.sh syntax), all bounded so logs come back before DEADLINE s.
 #   DEADLINE=570 scripts/gpu_session.sh [SHAPE NX NZ SETTLE MEASURE]...
 set -uo pipefail
@@ -15,6 +15,11 @@ so="$REPO/build/polyhedron/polyhedronplugin.so"
 if [[ -f "$so" ]]; then
   cuobjdump --dump-resource-usage "$so" 2>&1 | c++filt > "$OUT/resource-usage.txt"
   grep -B1 "REG" "$OUT/resource-usage.txt" | grep -A1 -E "Pair|Wall|NVE|Heat|Polyhedron" | grep -oE "REG:[0-9]+ STACK:[0-9]+ SHARED:[0-9]+ LOCAL:[0-9]+" | sort | uniq -c | sort -rn | head -12
+fi
+# narrow-phase throughput (bench/narrow_phase_kk), ~2 min
+if [[ -f "$so" && $(left 150) -gt 0 ]]; then
+  timeout "$(left 60)" bash "$REPO/bench/narrow_phase_kk/run_gpu_narrow_phase.sh" > "$OUT/narrow-phase-kk.txt" 2>&1
+  echo "narrow phase rc=$? at ${SECONDS}s"; grep -E "^\|" "$OUT/narrow_phase_kk/narrow_phase_kk.md" 2>/dev/null | head -30
 fi
 if [[ $# -gt 0 && $(left 30) -gt 30 ]]; then
   timeout "$(left 20)" bash "$REPO/bench/bed_gpu/run_gpu_bench.sh" "$@"

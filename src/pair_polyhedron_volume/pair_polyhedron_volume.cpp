@@ -35,6 +35,7 @@ static const char *const DUMMY_ID = "NEIGH_HISTORY_PV_DUMMY";
 namespace {
 constexpr int kMaxPairs = pcore::kMaxPieces * pcore::kMaxPieces;
 constexpr int H = pcore::kLawHistory;
+constexpr int kC = pcore::kSeparationCacheDoubles;
 
 inline pcore::Vec3 v3(const double *a) { return pcore::Vec3{a[0], a[1], a[2]}; }
 inline pcore::Quat q4(const double *a) { return pcore::Quat{a[0], a[1], a[2], a[3]}; }
@@ -168,6 +169,7 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
 
   records.clear();
   pcore::PieceContact pc[kMaxPairs];
+  pcore::SeparationCache sc[kMaxPairs];
   double hl[H];
   bool used[kMaxPairs];
 
@@ -198,11 +200,16 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
       const pcore::Shape &sa = *avec->shapes.shape_of_type(type[a]);
       const pcore::Shape &sb = *avec->shapes.shape_of_type(type[b]);
       const pcore::Pose pa{v3(x[a]), q4(quat[a])}, pb{v3(x[b]), q4(quat[b])};
-      const int npc = pcore::overlap_pieces(sa, pa, sb, pb, pc, kMaxPairs);
+      // separation caches of the piece pairs (A, B orientation, after the law part of the history)
+      double *hcache = &hist[P * P * H];
+      for (int s = 0; s < P * P; s++) sc[s] = pcore::separation_cache_load(&hcache[kC * s]);
+      const int npc = pcore::overlap_pieces_cached(sa, pa, sb, pb, pc, kMaxPairs, sc, P);
+      if (update_history)
+        for (int s = 0; s < P * P; s++) pcore::separation_cache_store(sc[s], &hcache[kC * s]);
 
       if (npc == 0) {
         touch[jj] = 0;
-        if (update_history) memset(hist, 0, sizeof(double) * dnum);
+        if (update_history) memset(hist, 0, sizeof(double) * P * P * H);    // the caches stay
         continue;
       }
       touch[jj] = 1;
@@ -413,7 +420,8 @@ void PairPolyhedronVolume::init_style()
                "{} since the first run; the contact history cannot be resized: define the pair style "
                "again (pair_style polyhedron/volume ...) after changing shapes", npiece_max, pmax);
   npiece_max = pmax;
-  dnum = npiece_max * npiece_max * H;
+  // per piece pair: the law's history (list orientation), then the kernel's separation cache (A, B)
+  dnum = npiece_max * npiece_max * (H + kC);
 
   int irequest = neighbor->request(this, instance_me);
   neighbor->requests[irequest]->size = 1;
@@ -547,10 +555,16 @@ void PairPolyhedronVolume::read_restart(FILE *fp)
     }
 }
 
+// The contact history layout goes into the restart with limit_damping (bits 8+), so that a restart of
+// another layout stops with a message instead of unpacking misaligned history values. Files before
+// layout 2 hold 0 there. Layout 2: per piece pair kLawHistory values + a separation cache.
+static constexpr int kHistoryLayout = 2;
+
 void PairPolyhedronVolume::write_restart_settings(FILE *fp)
 {
+  const int packed = limit_damping | (kHistoryLayout << 8);
   fwrite(&energy_form, sizeof(int), 1, fp);
-  fwrite(&limit_damping, sizeof(int), 1, fp);
+  fwrite(&packed, sizeof(int), 1, fp);
 }
 
 void PairPolyhedronVolume::read_restart_settings(FILE *fp)
@@ -561,6 +575,13 @@ void PairPolyhedronVolume::read_restart_settings(FILE *fp)
   }
   MPI_Bcast(&energy_form, 1, MPI_INT, 0, world);
   MPI_Bcast(&limit_damping, 1, MPI_INT, 0, world);
+  const int layout = limit_damping >> 8;
+  limit_damping &= 0xff;
+  if (layout != kHistoryLayout)
+    error->all(FLERR, "pair_style polyhedron/volume: the restart file stores the contact history in layout "
+               "{} (written by an older POLYHEDRON), this version reads layout {} (the law's history and a "
+               "separation cache per piece pair); continue from a data file (write_data) or with the "
+               "version that wrote it", layout, kHistoryLayout);
 }
 
 void PairPolyhedronVolume::reset_dt()
@@ -661,6 +682,8 @@ void PairPolyhedronVolume::transfer_history(double *source, double *target)
       double *t = &target[H * (l * P + k)];
       for (int m = 0; m < H; m++) t[m] = -s[m];
     }
+  // the separation caches are in (lower tag, higher tag) orientation: the same for both atoms
+  for (int m = P * P * H; m < dnum; m++) target[m] = source[m];
 }
 
 void *PairPolyhedronVolume::extract(const char *str, int &dim)

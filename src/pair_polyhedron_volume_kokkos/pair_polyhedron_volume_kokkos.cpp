@@ -26,6 +26,7 @@ using namespace LAMMPS_NS;
 
 namespace {
 constexpr int H = pcore::kLawHistory;
+constexpr int kC = pcore::kSeparationCacheDoubles;
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -83,11 +84,25 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const i
                        pcore::Quat{quat(a, 0), quat(a, 1), quat(a, 2), quat(a, 3)}};
   const pcore::Pose pb{pcore::Vec3{x(b, 0), x(b, 1), x(b, 2)},
                        pcore::Quat{quat(b, 0), quat(b, 1), quat(b, 2), quat(b, 3)}};
+  // separation caches of the piece pairs (after the law part of the slot; A, B orientation)
+  const int base = dnum * jj, cbase = base + P * P * H;
   pcore::PieceContact pc[MAXPC];
-  const int npc = pcore::overlap_pieces(sa, pa, sb, pb, pc, MAXPC);
+  pcore::SeparationCache sc[MAXPC];
+  double cd[kC];
+  for (int s = 0; s < P * P; s++) {
+    for (int q = 0; q < kC; q++) cd[q] = hist(i, cbase + kC * s + q);
+    sc[s] = pcore::separation_cache_load(cd);
+  }
+  const int npc = pcore::overlap_pieces_cached(sa, pa, sb, pb, pc, MAXPC, sc, P);
+  if (update_history)
+    for (int s = 0; s < P * P; s++) {
+      pcore::separation_cache_store(sc[s], cd);
+      for (int q = 0; q < kC; q++) hist(i, cbase + kC * s + q) = cd[q];
+    }
   if (npc == 0) {
     touch(i, jj) = 0;
-    if (update_history) zero_history(i, jj);
+    if (update_history)    // the law's history only: the caches stay
+      for (int k = 0; k < P * P * H; k++) hist(i, base + k) = 0.0;
     return;
   }
   touch(i, jj) = 1;
@@ -112,7 +127,6 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const i
   bodies.aref = aref(type[a], type[b]);
   const pcore::LawParams &lp = law(type[i], type[j]);
 
-  const int base = dnum * jj;
   unsigned long long used = 0;    // P*P <= 64 slots
   pcore::PairSum sum = pcore::pair_sum_zero();
   double hl[H];

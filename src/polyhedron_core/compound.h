@@ -64,6 +64,33 @@ PCORE_FN int overlap_pieces(const Shape& A, const Pose& pa, const Shape& B, cons
   return n;
 }
 
+// overlap_pieces with a SeparationCache per piece pair (cache[k * stride + l], k of A, l of B; zero-
+// initialised for a new neighbour pair): the same entries, but a persistent neighbour pair that was
+// separated by a plane or an edge x edge axis costs one support test per piece pair. Spheres ignore it.
+PCORE_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out,
+                                   int max_out, SeparationCache* cache, int stride) {
+  if (A.kind == SHAPE_SPHERE || !supported_pair(A.kind, B.kind)) return overlap_pieces(A, pa, B, pb, out, max_out);
+  if (max_out <= 0) return 0;
+  Mat3 r;
+  Vec3 x;
+  if (!detail::shape_pair_frame(A, pa, B, pb, r, x)) return 0;
+  const Mat3 ra = quat_to_matrix(pa.q);
+  int n = 0;
+  for (int k = 0; k < A.npieces; ++k)
+    for (int l = 0; l < B.npieces; ++l) {
+      Contact c;
+      detail::overlap_core_cached(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l]);
+      if (!c.overlap) continue;
+      if (n < max_out) {
+        out[n].k = k;
+        out[n].l = l;
+        out[n].c = contact_rotate(c, ra);
+        ++n;
+      }
+    }
+  return n;
+}
+
 // Sums piece contacts into one per-particle-pair contact: V, S, M_A, scalar area summed, centroid
 // volume-weighted, |S| of the summed S. (SPEC §5 heat uses A_c = sum |S_kl|: sum it from overlap_pieces.)
 PCORE_FN Contact contact_sum(const PieceContact* pc, int n) {

@@ -591,6 +591,18 @@ struct SeparationCache {
   Vec3 axis;
 };
 
+// A cache kept as kSeparationCacheDoubles doubles (a LAMMPS contact-history slot).
+constexpr int kSeparationCacheDoubles = 4;
+PCORE_FN SeparationCache separation_cache_load(const double* h) {
+  return SeparationCache{int(h[0]), Vec3{h[1], h[2], h[3]}};
+}
+PCORE_FN void separation_cache_store(const SeparationCache& c, double* h) {
+  h[0] = double(c.plane);
+  h[1] = c.axis.x;
+  h[2] = c.axis.y;
+  h[3] = c.axis.z;
+}
+
 namespace detail {
 
 // max over A of axis.v + margin < min over B (posed by r, t) of axis.w: an axis separating the bodies
@@ -629,6 +641,30 @@ PCORE_FN Vec3 find_edge_axis(const Convex& A, const Convex& B, const Mat3& r, co
 
 }  // namespace detail
 
+namespace detail {
+// The kernel with the cache, in A's frame (r, x): what separated the pair last time first, then the
+// full kernel, which records its separating plane; when it finds V = 0 without one, an edge x edge axis
+// is searched and kept. out is in A's frame (as overlap_core's).
+PCORE_FN void overlap_core_cached(const Convex& A, const Convex& B, const Mat3& r, const Vec3& x, Contact& out,
+                                  SeparationCache& cache) {
+  const int code = cache.plane;
+  if ((code > 0 && code <= B.nf) || (code < 0 && -code <= A.nf)) {
+    if (plane_separates(A, B, r, x, code)) {
+      out = contact_zero();
+      return;
+    }
+  } else if (code == 0 && norm2(cache.axis) > 0.0) {
+    if (axis_separates(A, B, r, x, cache.axis)) {
+      out = contact_zero();
+      return;
+    }
+  }
+  overlap_core<true>(A, B, r, x, out, &cache.plane);
+  cache.axis = {0.0, 0.0, 0.0};
+  if (!out.overlap && cache.plane == 0) cache.axis = find_edge_axis(A, B, r, x);
+}
+}  // namespace detail
+
 PCORE_FN Contact overlap_convex_cached(const Convex& A, const Pose& pa, const Convex& B, const Pose& pb,
                                        SeparationCache& cache) {
   const Vec3 dx = pb.x - pa.x;
@@ -637,19 +673,9 @@ PCORE_FN Contact overlap_convex_cached(const Convex& A, const Pose& pa, const Co
   Mat3 ra, r;
   Vec3 x;
   detail::frame_of_a_m(pa, pb, ra, r, x);
-  const int code = cache.plane;
-  if ((code > 0 && code <= B.nf) || (code < 0 && -code <= A.nf)) {
-    if (detail::plane_separates(A, B, r, x, code)) return contact_zero();
-  } else if (code == 0 && norm2(cache.axis) > 0.0) {
-    if (detail::axis_separates(A, B, r, x, cache.axis)) return contact_zero();
-  }
   Contact c;
-  detail::overlap_core<true>(A, B, r, x, c, &cache.plane);
-  cache.axis = {0.0, 0.0, 0.0};
-  if (!c.overlap) {
-    if (cache.plane == 0) cache.axis = detail::find_edge_axis(A, B, r, x);
-    return c;
-  }
+  detail::overlap_core_cached(A, B, r, x, c, cache);
+  if (!c.overlap) return c;
   return contact_rotate(c, ra);
 }
 

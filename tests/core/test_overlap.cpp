@@ -420,6 +420,49 @@ TEST(Overlap, SeparationCacheMatchesUncached) {
   EXPECT_GT(filled, separated / 2);
 }
 
+TEST(Overlap, PiecesCachedMatchesUncached) {
+  // overlap_pieces_cached (one cache per piece pair, as the pair styles keep them in the contact
+  // history) gives overlap_pieces' entries bit for bit along a drifting trajectory, for convex,
+  // compound (crossp: 3 pieces) and mixed pairs.
+  std::mt19937_64 g(11);
+  std::uniform_real_distribution<double> u(0.5, 1.05);
+  int compared = 0, hits = 0;
+  for (const char* na : {"cube", "crossp", "hexp"})
+    for (const char* nb : {"crossp", "sphenome"}) {
+      const Shape A = make_builtin(na, 0.125), B = make_builtin(nb, 0.125);
+      for (int i = 0; i < 10; ++i) {
+        SeparationCache cache[kMaxPieces * kMaxPieces] = {};
+        Pose pa = pose({0.01, -0.02, 0.03}, random_quat(g));
+        const Vec3 dir = random_unit(g);
+        const Quat spin = axis_angle(random_unit(g), 0.02);
+        for (int step = 0; step < 12; ++step) {
+          const double dist = u(g) * (A.radius + B.radius) * (1.0 - 0.04 * step);
+          const Pose pb = pose(pa.x + dir * dist, normalise(spin * pa.q));
+          PieceContact ref[kMaxPieces * kMaxPieces], got[kMaxPieces * kMaxPieces];
+          const int nr = overlap_pieces(A, pa, B, pb, ref, kMaxPieces * kMaxPieces);
+          const int ng = overlap_pieces_cached(A, pa, B, pb, got, kMaxPieces * kMaxPieces, cache, kMaxPieces);
+          ASSERT_EQ(ng, nr) << na << " " << nb;
+          for (int m = 0; m < nr; ++m) {
+            EXPECT_EQ(got[m].k, ref[m].k);
+            EXPECT_EQ(got[m].l, ref[m].l);
+            EXPECT_EQ(got[m].c.volume, ref[m].c.volume);
+            EXPECT_EQ(vdiff(got[m].c.area_vector, ref[m].c.area_vector), 0.0);
+            EXPECT_EQ(vdiff(got[m].c.centroid, ref[m].c.centroid), 0.0);
+          }
+          ++compared;
+          for (int k = 0; k < A.npieces; ++k)
+            for (int l = 0; l < B.npieces; ++l) {
+              const SeparationCache& c = cache[k * kMaxPieces + l];
+              hits += c.plane != 0 || norm2(c.axis) > 0.0;
+            }
+          pa.q = normalise(spin * pa.q);
+        }
+      }
+    }
+  EXPECT_EQ(compared, 6 * 10 * 12);
+  EXPECT_GT(hits, 0);
+}
+
 TEST(Overlap, EdgeSeparatedNeighboursGiveZero) {
   // The geometry of EdgeEdgeCrossing pulled apart by a gap: no face plane of either cube separates
   // them (only the edge x edge axis z does), so the kernel's exit is "no face of A keeps a polygon and
