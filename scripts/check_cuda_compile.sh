@@ -68,6 +68,9 @@ else echo "check_cuda_compile: no mpi.h (neither LAMMPS STUBS nor mpicxx)" >&2; 
 FLAGS=(-std=c++17 -O2 -arch=sm_90 -expt-extended-lambda -Wext-lambda-captures-this
        -DLAMMPS_SMALLBIG -DLAMMPS_EXCEPTIONS -DLMP_KOKKOS -DLMP_PLUGIN -DKOKKOS_DEPENDENCE -DOMPI_SKIP_MPICXX -DMPICH_SKIP_MPICXX
        -DPOLYHEDRON_VERSION=\"check\" -DPOLYHEDRON_GIT=\"check\" -DPOLYHEDRON_HAVE_KOKKOS_STYLES)
+# POLYHEDRON_CUDA_CHECK_FLAGS: extra nvcc flags, e.g. "--resource-usage" (registers/stack per kernel in the logs)
+read -r -a _extra <<< "${POLYHEDRON_CUDA_CHECK_FLAGS:-}"
+FLAGS+=("${_extra[@]}")
 mapfile -t SOURCES < <(ls "$REPO"/src/*/*_kokkos.cpp 2>/dev/null; echo "$REPO/src/plugin/polyhedron_plugin.cpp")
 # POLYHEDRON_CUDA_CHECK_ONLY=REGEX: only the sources matching it (a quick check of one edited file)
 if [[ -n "${POLYHEDRON_CUDA_CHECK_ONLY:-}" ]]; then
