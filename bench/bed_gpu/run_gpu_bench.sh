@@ -37,5 +37,10 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
       '{printf "measure %s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, $12, $9, $4, $12*$9/$4}'
   done
   grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-$shape-$nx-$nz-measure3.txt" | sed "s/^/measure $shape: /"
+  # the register-capped convex kernel (POLYHEDRON_KK_LAUNCH_BOUNDS=1, docs/dev/kokkos.md), same bed
+  POLYHEDRON_KK_LAUNCH_BOUNDS=1 "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
+    -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/bed-$shape-$nx-$nz-measure-lb.txt" 2>&1
+  grep -E "^Loop time" "$LOGS/bed-$shape-$nx-$nz-measure-lb.txt" | awk -v s="$shape" \
+    '{printf "measure %s launch-bounds(128,4): %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, $12, $9, $4, $12*$9/$4}'
   rm -f "$rst"
 done 2>&1 | tee "$LOGS/bench-summary.txt"

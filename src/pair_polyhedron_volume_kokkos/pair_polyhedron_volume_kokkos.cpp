@@ -18,6 +18,7 @@
 #include "polyhedron_core/rigid.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <type_traits>
 #include <utility>
@@ -214,6 +215,10 @@ PairPolyhedronVolumeKokkos<DeviceType>::PairPolyhedronVolumeKokkos(LAMMPS *lmp) 
     PairPolyhedronVolume(lmp), avecKK(nullptr), fix_historyKK(nullptr), neighflag(0), params_dirty(1),
     want_records(0), rec_step(-1), rec_n(0), rec_newton(0), host_list_step(-1), host_list_build(-1)
 {
+  // experiment switch (docs/dev/kokkos.md): the convex kernel with __launch_bounds__(128, 4), i.e. at
+  // most 128 registers and twice the resident warps of the 255-register default, at the price of spills
+  const char *lb = getenv("POLYHEDRON_KK_LAUNCH_BOUNDS");
+  launch_bounded = lb && lb[0] == '1';
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
   execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
@@ -404,7 +409,10 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
   // kernel 2: the pairs
   EV_FLOAT ev;
   typedef PairPolyhedronVolumeKernel<DeviceType> K;
-  if (ncand > 0 && npiece_max == 1)
+  if (ncand > 0 && npiece_max == 1 && launch_bounded)
+    Kokkos::parallel_reduce(
+        Kokkos::RangePolicy<DeviceType, typename K::TagConvex, Kokkos::LaunchBounds<128, 4>>(0, ncand), k, ev);
+  else if (ncand > 0 && npiece_max == 1)
     Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagConvex>(0, ncand), k, ev);
   else if (ncand > 0)
     Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagPieces>(0, ncand), k, ev);

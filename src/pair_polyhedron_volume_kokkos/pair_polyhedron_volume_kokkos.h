@@ -137,6 +137,7 @@ template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhe
   FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
   int neighflag;
   int params_dirty;
+  int launch_bounded;    // POLYHEDRON_KK_LAUNCH_BOUNDS=1: the register-capped convex kernel
 
   Kokkos::View<pcore::LawParams **, DeviceType> d_law;
   Kokkos::View<double **, DeviceType> d_aref;
