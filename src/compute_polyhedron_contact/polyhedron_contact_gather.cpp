@@ -56,11 +56,8 @@ void PolyhedronContactGather::init(Compute *owner, int instance, int groupbit)
                "<builtin> volume V density RHO", who, all, group->names[owner->igroup], all);
 
   heat = nullptr;
-  for (int i = 0; i < modify->nfix; i++)
-    if (strcmp(modify->fix[i]->style, "heat/polyhedron") == 0) {
-      heat = dynamic_cast<FixHeatPolyhedron *>(modify->fix[i]);
-      if (heat) break;
-    }
+  // fix heat/polyhedron or one of its accelerated variants (heat/polyhedron/kk derives from it)
+  for (int i = 0; i < modify->nfix && !heat; i++) heat = dynamic_cast<FixHeatPolyhedron *>(modify->fix[i]);
 
   if (source == PAIR) {
     int dim = 0;

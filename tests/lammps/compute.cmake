@@ -1,7 +1,25 @@
 # compute polyhedron/contact and compute polyhedron/profile (issue #4): decks compute_*.in
+# compute_test(NAME ARGS ...): lammps.compute.NAME, and with the /kk styles built kokkos.compute.NAME: the
+# same deck and expectations with -sf kk (the computes are CPU styles reading the /kk styles' data: the
+# pair's device contact records copied on demand, fix heat/polyhedron/kk's conductances)
+if(LAMMPS_KOKKOS_CUDA)
+  set(COMPUTE_KK_ARGS -k on g 1 -sf kk -pk kokkos neigh half newton off)
+else()
+  set(COMPUTE_KK_ARGS -k on t 1 -sf kk -pk kokkos neigh half newton off)
+endif()
+function(compute_test name)
+  cmake_parse_arguments(T "" "" "ARGS" ${ARGN})
+  deck_test(lammps.compute.${name} ARGS ${T_ARGS})
+  if(POLYHEDRON_KOKKOS)
+    list(FIND T_ARGS "--" pos)
+    math(EXPR pos "${pos} + 1")
+    list(INSERT T_ARGS ${pos} ${COMPUTE_KK_ARGS})
+    deck_test(kokkos.compute.${name} LABELS kokkos ARGS ${T_ARGS})
+  endif()
+endfunction()
 deck_test(lammps.compute.contact_rows_self ARGS --expect "^ROWS_EXACT" --reject "ROWS_WRONG"
   --expect "^SOURCE 2 2$" -- -in ${DECKS}/compute_contact_rows.in ${VARS} -var src self)
-deck_test(lammps.compute.contact_rows_pair ARGS --expect "^ROWS_EXACT" --reject "ROWS_WRONG"
+compute_test(contact_rows_pair ARGS --expect "^ROWS_EXACT" --reject "ROWS_WRONG"
   --expect "^SOURCE 1 1$" -- -in ${DECKS}/compute_contact_rows.in ${VARS} -var src pair -var pair yes)
 deck_test(lammps.compute.contact_rows_auto_pair ARGS --expect "^ROWS_EXACT" --reject "ROWS_WRONG"
   --expect "^SOURCE 1 1$" -- -in ${DECKS}/compute_contact_rows.in ${VARS} -var src auto -var pair yes)
@@ -11,17 +29,17 @@ deck_test(lammps.compute.contact_rows_auto_stale ARGS --expect "^ROWS_EXACT" --r
   -var stale 1)
 set(COMPUTE_STATS_EXPECT --expect "^COUNTS 27 7 4 6 158 6 3 7$" --expect "^LATTICE_OK" --expect "^PLUS_OK"
   --expect "^STACK_OK" --expect "^SQUARE_OK" --expect "^PERATOM_OK")
-deck_test(lammps.compute.contact_stats ARGS ${COMPUTE_STATS_EXPECT}
+compute_test(contact_stats ARGS ${COMPUTE_STATS_EXPECT}
   -- -in ${DECKS}/compute_contact_stats.in ${VARS})
-deck_test(lammps.compute.contact_heatflow ARGS --expect "^HEATFLOW_OK" --expect "^HEATFLOW_GROUP_OK"
+compute_test(contact_heatflow ARGS --expect "^HEATFLOW_OK" --expect "^HEATFLOW_GROUP_OK"
   -- -in ${DECKS}/compute_contact_heat.in ${VARS})
-deck_test(lammps.compute.contact_pair_vs_self ARGS --expect "^NC_PAIR [1-9]" --expect "^NC_CROSSP 1$" --expect "^SOURCES auto=1 pair=1 self=2$"
+compute_test(contact_pair_vs_self ARGS --expect "^NC_PAIR [1-9]" --expect "^NC_CROSSP 1$" --expect "^SOURCES auto=1 pair=1 self=2$"
   --same SAME_NC --same SAME_COL1 --same SAME_COL2 --same SAME_COL3 --same SAME_COL4 --same SAME_COL5
   --same SAME_COL6 --same SAME_COL7 --same SAME_COL8 --same SAME_COL9 --same SAME_COL10
   --same SAME_COL11 --same SAME_COL12 --same SAME_COL13 --same SAME_COL14 --same SAME_STATS --same SAME_Z
   --same SAME_RUN_NC --same SAME_RUN_V --same SAME_RUN_A --same SAME_RUN_NX --same SAME_RUN_SURF
   --same SAME_RUN_ISO -- -in ${DECKS}/compute_contact_paths.in ${VARS})
-deck_test(lammps.compute.profile ARGS --expect "^PROFILE_EXACT" --reject "PROFILE_WRONG"
+compute_test(profile ARGS --expect "^PROFILE_EXACT" --reject "PROFILE_WRONG"
   -- -in ${DECKS}/compute_profile.in ${VARS})
 
 if(LAMMPS_WITH_MPI)
