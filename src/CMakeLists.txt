@@ -169,9 +169,12 @@ install(TARGETS polyhedronplugin LIBRARY DESTINATION lib)
 # and LAMMPS's KOKKOS package headers. Without an installed Kokkos package: the source-tree headers
 # above plus the backend flag.
 if(POLYHEDRON_KOKKOS)
+  include(${PROJECT_SOURCE_DIR}/cmake/PolyhedronKokkosFixups.cmake)
+  polyhedron_kokkos_before_find()
   find_package(Kokkos CONFIG QUIET PATHS "${LAMMPS_INSTALL_DIR}/lib/cmake/Kokkos"
                "${LAMMPS_INSTALL_DIR}/lib64/cmake/Kokkos" NO_DEFAULT_PATH)
   if(Kokkos_FOUND)
+    polyhedron_kokkos_after_find()
     target_link_libraries(polyhedronplugin PRIVATE Kokkos::kokkos)
     message(STATUS "POLYHEDRON /kk styles: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}")
   else()

@@ -295,6 +295,15 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::setup()
                    "contacts with ghost atoms (LAMMPS 29Sep2021's fix neigh/history/kk does not reverse-"
                    "communicate it); use newton off (-pk kokkos neigh half newton off), or mu 0 (types {} {} "
                    "have mu {})", t, u, mu[t][u]);
+#ifdef LMP_KOKKOS_GPU
+  // measured on an H100 (session 4): with newton_pair on, even without friction, the GPU run leaves the
+  // CPU style's trajectory (test lammps.kokkos_pair_newton_on_kk: 1e-2 relative after 1200 steps, 82 vs
+  // 80 contacts) while OpenMP agrees to 1e-14; the cause (device half/size/newton list or the host
+  // reverse communication) is not found yet, so the combination is refused
+  if (std::is_same<DeviceType, LMPDeviceType>::value)
+    error->all(FLERR, "pair_style polyhedron/volume/kk: newton_pair on is not validated on the GPU (it "
+               "disagrees with the CPU style); use newton off (-pk kokkos neigh half newton off)");
+#endif
 }
 
 template <class DeviceType> double PairPolyhedronVolumeKokkos<DeviceType>::init_one(int i, int j)

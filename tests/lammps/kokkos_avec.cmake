@@ -12,6 +12,16 @@ else()
   set(KK_ARGS -k on t 2 -sf kk)
   set(KK1_ARGS -k on t 1 -sf kk)
 endif()
+# CPU styles vs /kk: bitwise on OpenMP (1e-12 asserted); on CUDA nvcc contracts a*b+c into FMA in device
+# code, so the same formulas round differently: 1.7e-12 (bed) and 2.6e-12 (free flight) measured on an
+# H100 (session 4), the issue's 1e-10 asserted there.
+if(LAMMPS_KOKKOS_CUDA)
+  set(KK_RTOL 1e-10)
+  set(TUMBLE_EXPECT --expect "EROT_CONSERVED [0-9.]+e-(09|[1-9][0-9])" --expect "ANGMOM_CONSERVED [0-9.]+e-(09|[1-9][0-9])")
+else()
+  set(KK_RTOL 1e-12)
+  set(TUMBLE_EXPECT --expect "EROT_CONSERVED 4\\.258e-10" --expect "ANGMOM_CONSERVED 3\\.661e-11")
+endif()
 string(REPLACE ";" " " KK_STR "${KK_ARGS}")
 string(REPLACE ";" " " KK1_STR "${KK1_ARGS}")
 set(KKCMP ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/kokkos_compare.py)
@@ -24,14 +34,14 @@ endfunction()
 # Free flight of 27 particles of 3 shapes (x v quat angmom temperature of every atom, the fix's
 # rotational energy), with exchange across ranks: CPU styles vs /kk styles to 1e-12 (measured: bitwise).
 kokkos_compare_test(kokkos.avec_nve_free_flight ARGS --out ${TMP}/kk_nve --kk "${KK_STR}"
-  --tag KKEROT --file .dump --rtol 1e-12
+  --tag KKEROT --file .dump --rtol ${KK_RTOL}
   --expect-kk "Atom style += polyhedron/kk" --expect-kk "style = nve/polyhedron/kk"
   -- -in ${DECKS}/kokkos_avec_nve.in ${VARS})
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/pair_polyhedron_volume/pair_polyhedron_volume.cpp)
   # 64 colliding cubes with the CPU pair on the /kk atom style (forward comm of x+quat, v, angmom on
   # the device, reverse f/torque on the host): every atom after 300 steps to 1e-12 (measured: bitwise).
   kokkos_compare_test(kokkos.avec_bed_cpu_pair ARGS --out ${TMP}/kk_bed --kk "${KK_STR}"
-    --tag KKBED --file .dump --rtol 1e-12 --expect-kk "Atom style += polyhedron/kk"
+    --tag KKBED --file .dump --rtol ${KK_RTOL} --expect-kk "Atom style += polyhedron/kk"
     -- -in ${DECKS}/kokkos_avec_bed.in ${VARS})
 endif()
 
@@ -47,7 +57,7 @@ deck_test(kokkos.avec_shape_props_free_flight LABELS kokkos ARGS
   --expect "^RETYPED 0\\.0003375 0\\.008336861699 2$"
   -- ${KK_ARGS} -in ${DECKS}/shape_props.in ${VARS})
 deck_test(kokkos.avec_tumble_hexp LABELS kokkos ARGS
-  --expect "EROT_CONSERVED 4\\.258e-10" --expect "ANGMOM_CONSERVED 3\\.661e-11"
+  ${TUMBLE_EXPECT}
   --expect "CONVERGENCE de\\(dt\\)=1\\.0748e-06 de\\(dt/2\\)=2\\.6870e-07 ratio=4\\.0000" --expect "SECOND_ORDER_OK"
   -- ${KK1_ARGS} -in ${DECKS}/tumble_hexp.in ${VARS})    # 1e5 steps of one atom: one thread
 deck_test(kokkos.avec_restart_continue LABELS kokkos ARGS
@@ -72,12 +82,12 @@ set_tests_properties(kokkos.avec_bad_input.kk_style_without_kokkos kokkos.avec_b
 if(LAMMPS_WITH_MPI AND NOT LAMMPS_KOKKOS_CUDA)
   # two ranks, Kokkos (one thread each): device exchange/borders/forward kernels across ranks
   kokkos_compare_test(mpi.kokkos_avec_nve_two_ranks LABELS mpi ARGS --np 2 --out ${TMP}/kk_nve_np2
-    --kk "${KK1_STR}" --tag KKEROT --file .dump --rtol 1e-12
+    --kk "${KK1_STR}" --tag KKEROT --file .dump --rtol ${KK_RTOL}
     --expect-kk "1 by 1 by 2 MPI processor grid|1 by 2 by 1 MPI processor grid|2 by 1 by 1 MPI processor grid"
     -- -in ${DECKS}/kokkos_avec_nve.in ${VARS})
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/pair_polyhedron_volume/pair_polyhedron_volume.cpp)
     kokkos_compare_test(mpi.kokkos_avec_bed_two_ranks LABELS mpi ARGS --np 2 --out ${TMP}/kk_bed_np2
-      --kk "${KK1_STR}" --tag KKBED --file .dump --rtol 1e-12
+      --kk "${KK1_STR}" --tag KKBED --file .dump --rtol ${KK_RTOL}
       -- -in ${DECKS}/kokkos_avec_bed.in ${VARS})
   endif()
   deck_test(mpi.kokkos_avec_two_ranks LABELS "mpi;kokkos" ARGS --np 2
