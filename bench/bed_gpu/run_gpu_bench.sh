@@ -18,7 +18,10 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
   if [[ $shape == spheres ]]; then    # the baseline: one deck settles and times 3 x MEASURE steps
     "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_gpu/in.spheres_kk" -var nx "$nx" -var nz "$nz" \
       -var settle "$settle" -var measure "$measure" > "$LOGS/bed-spheres-$nx-$nz.txt" 2>&1
-    grep -E "^SPHERES_SETTLED" "$LOGS/bed-spheres-$nx-$nz.txt"
+    grep -E "^SPHERES_SETTLED" "$LOGS/bed-spheres-$nx-$nz.txt" ||
+      { echo "spheres $nx $nz: no SPHERES_SETTLED line; the log ends with:"; tail -n 8 "$LOGS/bed-spheres-$nx-$nz.txt"; }
+    [[ $(grep -c "^Loop time" "$LOGS/bed-spheres-$nx-$nz.txt") -ge 4 ]] ||
+      { echo "spheres $nx $nz: measure runs incomplete; the log ends with:"; tail -n 8 "$LOGS/bed-spheres-$nx-$nz.txt"; }
     grep -E "^Loop time" "$LOGS/bed-spheres-$nx-$nz.txt" | tail -n +2 | awk \
       '{printf "measure spheres: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", $12, $9, $4, $12*$9/$4}'
     grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-spheres-$nx-$nz.txt" | tail -5 | sed "s/^/measure spheres: /"
