@@ -1,12 +1,20 @@
 #!/usr/bin/env bash
 # One device call on the GPU machine (issue #6): build + test (scripts/gpu_build_and_test.sh), the
 # kernels' resource usage (registers, shared memory, spills), the narrow-phase throughput, then the bed benchmarks given as
-# arguments (bench/bed_gpu/run_gpu_bench.sh syntax), all bounded so logs come back before DEADLINE s.
+# arguments (bench/bed_gpu/run_gpu_bench.sh syntax), all bounded so logs come back before DEADLINE s
+# ($OUT/gpu-logs.tgz and $OUT/session.txt).
 #   DEADLINE=570 scripts/gpu_session.sh [SHAPE NX NZ SETTLE MEASURE]... [np [SHAPE NX NZ SETTLE MEASURE]...]
 set -uo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 DEADLINE="${DEADLINE:-570}"
-export OUT="${OUT:-$REPO/build/gpu-logs}"; mkdir -p "$OUT"
+# The device tool returns only a few files of $OUT: everything is written to LOGS, and $OUT gets
+# one tarball of it plus the summary printed here (session.txt), also on a timeout (trap).
+FINAL="${OUT:-$REPO/build/gpu-logs}"; mkdir -p "$FINAL"
+LOGS="$(mktemp -d /tmp/gpu-session.XXXXXX)"
+export OUT="$LOGS"
+exec > >(tee "$LOGS/session.txt") 2>&1
+pack() { cp "$LOGS/session.txt" "$FINAL/" 2>/dev/null; tar czf "$FINAL/gpu-logs.tgz" -C "$LOGS" . 2>/dev/null; }
+trap pack EXIT
 left() { echo $((DEADLINE - SECONDS - ${1:-0})); }
 CTEST_LABELS="${CTEST_LABELS:-kokkos}" timeout "$(left 60)" bash "$REPO/scripts/gpu_build_and_test.sh" > "$OUT/build-and-test.txt" 2>&1
 echo "build-and-test rc=$? at ${SECONDS}s"; tail -5 "$OUT/times.txt" "$OUT/ctest-kokkos.txt" 2>/dev/null
