@@ -66,7 +66,7 @@ double cached_max_section(const pcore::Shape &s)
 
 PairPolyhedronVolume::PairPolyhedronVolume(LAMMPS *lmp) :
     Pair(lmp), omega_max(0.0), kmax(0.0), mmin(0.0), amax(0.0), energy_form(0), limit_damping(0),
-    kv(nullptr), rest(nullptr), mu(nullptr), ktr(nullptr), dt(0.0), npiece_max(0), dnum(0),
+    kv(nullptr), rest(nullptr), mu(nullptr), ktr(nullptr), dt(0.0), dissipated(0.0), npiece_max(0), dnum(0),
     fix_dummy(nullptr), fix_history(nullptr), avec(nullptr)
 {
   single_enable = 1;
@@ -78,6 +78,11 @@ PairPolyhedronVolume::PairPolyhedronVolume(LAMMPS *lmp) :
   nondefault_history_transfer = 1;
   single_extra = 6;
   svector = new double[6];
+  // compute pair polyhedron/volume: [1] the rate at which the contacts take kinetic energy out (W; damping
+  // and tangential forces, pcore::LawResult::power_loss), [2] its time integral since the style was defined
+  nextra = 2;
+  pvector = new double[2];
+  pvector[0] = pvector[1] = 0.0;
   comm_forward = 0;
 
   // placeholder so that the history fix keeps this place in the fix list (as the granular styles do)
@@ -88,6 +93,7 @@ PairPolyhedronVolume::~PairPolyhedronVolume()
 {
   if (copymode) return;
   delete[] svector;
+  delete[] pvector;
   // the fix may be gone already: plugin unload deletes the instances of the plugin's fix styles
   // (the /kk history fix is one) before it replaces the pair style
   const char *id = fix_history ? HISTORY_ID : DUMMY_ID;
@@ -168,6 +174,7 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
   double **firsthist = fix_history->firstvalue;
 
   records.clear();
+  double power_loss = 0.0;
   pcore::PieceContact pc[kMaxPairs];
   pcore::SeparationCache sc[kMaxPairs];
   double hl[H];
@@ -255,6 +262,7 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
       }
       if (evflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, sum.energy, 0.0, -fj.x, -fj.y, -fj.z, delx, dely, delz);
+      power_loss += polyhedron::pair_share(newton_pair, j, nlocal) * sum.power_loss;
 
       // one record per particle pair: i -> j normal, centroid relative to x_i
       polyhedron::ContactRecord rec;
@@ -278,6 +286,8 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
       records.push_back(rec);
     }
   }
+
+  tally_dissipation(power_loss, update_history);
 
   contacts.step = update->ntimestep;
   contacts.n = (int) records.size();
@@ -582,6 +592,15 @@ void PairPolyhedronVolume::read_restart_settings(FILE *fp)
                "{} (written by an older POLYHEDRON), this version reads layout {} (the law's history and a "
                "separation cache per piece pair); continue from a data file (write_data) or with the "
                "version that wrote it", layout, kHistoryLayout);
+}
+
+// pvector (compute pair): this rank's dissipation rate of the evaluation, and its time integral (the
+// setup evaluation at a run's start adds nothing: it does not advance the springs either)
+void PairPolyhedronVolume::tally_dissipation(double power_loss, bool advance)
+{
+  if (advance) dissipated += dt * power_loss;
+  pvector[0] = power_loss;
+  pvector[1] = dissipated;
 }
 
 void PairPolyhedronVolume::reset_dt()

@@ -62,6 +62,8 @@ class PairPolyhedronVolume : public Pair {
   int energy_form, limit_damping;
   double **kv, **rest, **mu, **ktr;    // per type pair; rest = restitution e
   double dt;
+  double dissipated;                   // this rank's share of the energy the contacts took out (J)
+  void tally_dissipation(double power_loss, bool advance);
   int npiece_max;                      // P: slots per neighbour = P*P
   int dnum;                            // history doubles per neighbour
   class FixDummy *fix_dummy;

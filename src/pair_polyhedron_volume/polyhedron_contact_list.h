@@ -17,6 +17,13 @@ PCORE_FN bool counted_once(int newton, int j, int nlocal, long long tag_i, long 
   return newton || j < nlocal || tag_i < tag_j;
 }
 
+// This rank's share of a global per-pair tally (LAMMPS's ev_tally rule): 1 when the pair is evaluated
+// once over all ranks (newton or j owned), 1/2 when both ranks evaluate it (newton off, j a ghost).
+PCORE_FN double pair_share(int newton, int j, int nlocal)
+{
+  return (newton || j < nlocal) ? 1.0 : 0.5;
+}
+
 struct ContactRecord {
   int i, j;              // local atom indices: i owned, j owned or ghost (the neighbour-list order)
   double volume;         // overlap volume V (summed over piece pairs)

@@ -15,6 +15,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "polyhedron_contact_list.h"
 #include "polyhedron_core/rigid.h"
 
 #include <cmath>
@@ -165,6 +166,10 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const i
     Kokkos::atomic_add(&torque(j, 1), tj.y);
     Kokkos::atomic_add(&torque(j, 2), tj.z);
   }
+
+  // dissipation rate (PairPolyhedronVolume::tally_dissipation): carried in the reduction's ecoul slot,
+  // which this style never uses for Coulomb energy
+  ev.ecoul += polyhedron::pair_share(newton_pair, j, nlocal) * sum.power_loss;
 
   // Pair::ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0, F_i, del) with F_i = -fj, del = x_i - x_j
   if (eflag_global || vflag_global || eflag_atom || vflag_atom) {
@@ -430,6 +435,7 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
   fix_historyKK->k_firstvalue.template modify<DeviceType>();
 
   if (eflag_global) eng_vdwl += ev.evdwl;
+  tally_dissipation(ev.ecoul, k.update_history != 0);
   if (vflag_global)
     for (int m = 0; m < 6; m++) virial[m] += ev.v[m];
   if (eflag_atom) {

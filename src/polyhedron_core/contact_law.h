@@ -164,12 +164,13 @@ struct PairSum {
   Vec3 area_vector;   // sum S_kl
   Vec3 moment;        // sum V_kl (c_kl - x_A)
   double energy, volume, area, surface_area;
+  double power_loss;  // sum of LawResult::power_loss (W)
 };
 
 PCORE_FN PairSum pair_sum_zero() {
   PairSum s;
   s.force_b = s.torque_a = s.torque_b = s.area_vector = s.moment = Vec3{0.0, 0.0, 0.0};
-  s.energy = s.volume = s.area = s.surface_area = 0.0;
+  s.energy = s.volume = s.area = s.surface_area = s.power_loss = 0.0;
   return s;
 }
 
@@ -178,6 +179,7 @@ PCORE_FN void pair_sum_add(PairSum& s, const Contact& c, const LawResult& r) {
   s.torque_a += r.torque_a;
   s.torque_b += r.torque_b;
   s.energy += r.energy;
+  s.power_loss += r.power_loss;
   s.volume += c.volume;
   s.area += c.contact_area;
   s.surface_area += c.surface_area;

@@ -137,6 +137,14 @@ if(LAMMPS_WITH_MPI)
     -- -in ${DECKS}/restart_continue.in ${VARS} -var rname continue_np2)
 endif()
 
+# The /kk reruns of CPU decks (kokkos.heat.*, kokkos.compute.*, kokkos.pair_*): one OpenMP thread (small
+# decks on a loaded 2-core CI machine), or the GPU.
+if(LAMMPS_KOKKOS_CUDA)
+  set(KK_DECK_ARGS -k on g 1 -sf kk -pk kokkos neigh half newton off)
+else()
+  set(KK_DECK_ARGS -k on t 1 -sf kk -pk kokkos neigh half newton off)
+endif()
+
 # One file per style or topic (pair.cmake, wall.cmake, heat.cmake, ...): deck_test() calls for its decks.
 file(GLOB _topic_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 list(SORT _topic_tests)

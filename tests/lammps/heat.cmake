@@ -4,18 +4,13 @@
 # heat_test(NAME [LABELS ..] [KKVARS ..] ARGS ...): lammps.heat.NAME, and with the /kk styles built
 # kokkos.heat.NAME: the same deck and expectations through fix heat/polyhedron/kk (-sf kk; one OpenMP
 # thread, or the GPU), KKVARS appended to its deck arguments.
-if(LAMMPS_KOKKOS_CUDA)
-  set(HEAT_KK_ARGS -k on g 1 -sf kk -pk kokkos neigh half newton off)
-else()
-  set(HEAT_KK_ARGS -k on t 1 -sf kk -pk kokkos neigh half newton off)
-endif()
 function(heat_test name)
   cmake_parse_arguments(T "" "" "LABELS;KKVARS;ARGS" ${ARGN})
   deck_test(lammps.heat.${name} LABELS "${T_LABELS}" ARGS ${T_ARGS})
   if(POLYHEDRON_KOKKOS)
     list(FIND T_ARGS "--" pos)
     math(EXPR pos "${pos} + 1")
-    list(INSERT T_ARGS ${pos} ${HEAT_KK_ARGS})
+    list(INSERT T_ARGS ${pos} ${KK_DECK_ARGS})
     deck_test(kokkos.heat.${name} LABELS "kokkos;${T_LABELS}" ARGS --expect "fix heat/polyhedron/kk: links from"
       ${T_ARGS} ${T_KKVARS})
   endif()

@@ -54,3 +54,21 @@ bad_input_tests(lammps.pair_bad_input ${DECKS}/pair_bad_input.in ${PAIR_BAD_CASE
 
 # pair + wall statics: a column of cubes on the floor, V_k = k m g / k_v (SPEC 5)
 deck_test(lammps.pair_column_statics ARGS --expect "^COLUMN_OK$" -- -in ${DECKS}/pair_column.in ${VARS})
+
+# energy balance of a collision: dE = integrated dissipation rate (compute pair polyhedron/volume), first
+# order in dt (the tolerance halves with dt); face-on (paper form) and oblique with friction (energy form)
+foreach(c face oblique)
+  foreach(v "1e-6;4000;2.5e-3" "5e-7;8000;1.25e-3")
+    list(GET v 0 dt)
+    list(GET v 1 n)
+    list(GET v 2 tol)
+    deck_test(lammps.pair_dissipation_${c}_dt${dt} ARGS --expect "^DISSIPATION_OK" --reject "DISSIPATION_BAD"
+      -- -in ${DECKS}/pair_dissipation.in ${VARS} -var case ${c} -var dt ${dt} -var nrun ${n} -var tol ${tol})
+    if(POLYHEDRON_KOKKOS)
+      deck_test(kokkos.pair_dissipation_${c}_dt${dt} LABELS kokkos ARGS --expect "^DISSIPATION_OK"
+        --reject "DISSIPATION_BAD" --expect "pair polyhedron/volume/kk"
+        -- ${KK_DECK_ARGS} -in ${DECKS}/pair_dissipation.in ${VARS} -var case ${c} -var dt ${dt} -var nrun ${n}
+        -var tol ${tol})
+    endif()
+  endforeach()
+endforeach()
