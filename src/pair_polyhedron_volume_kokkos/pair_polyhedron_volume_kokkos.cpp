@@ -303,8 +303,9 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::setup()
 #ifdef LMP_KOKKOS_GPU
   // measured on an H100 (session 4): with newton_pair on, even without friction, the GPU run leaves the
   // CPU style's trajectory (test lammps.kokkos_pair_newton_on_kk: 1e-2 relative after 1200 steps, 82 vs
-  // 80 contacts) while OpenMP agrees to 1e-14; the cause (device half/size/newton list or the host
-  // reverse communication) is not found yet, so the combination is refused
+  // 80 contacts) while OpenMP agrees to 1e-14. Likely cause, found afterwards by reading the code: the
+  // size-neighbour GPU list build drops cross-bin pairs with j < i under newton on
+  // (patches/lammps-29Sep2021-npair-kokkos-size-newton-gpu.patch). Refused until that test passes on a GPU.
   if (std::is_same<DeviceType, LMPDeviceType>::value)
     error->all(FLERR, "pair_style polyhedron/volume/kk: newton_pair on is not validated on the GPU (it "
                "disagrees with the CPU style); use newton off (-pk kokkos neigh half newton off)");
