@@ -150,6 +150,7 @@ template <class DeviceType> void FixHeatPolyhedronKokkos<DeviceType>::update_tab
   Kokkos::deep_copy(d_cp, h_cp);
   Kokkos::deep_copy(d_alpha_wall, h_aw);
   d_qloc = Kokkos::View<double *, DeviceType>("heat/polyhedron/kk:qloc", nbound > 0 ? nbound : 1);
+  h_qloc = Kokkos::create_mirror_view(d_qloc);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -442,7 +443,7 @@ template <class DeviceType> void FixHeatPolyhedronKokkos<DeviceType>::heat_step(
           temp(i) = pcore::temperature_step(temp(i), hf(i), dt, rmass[i] * cp(type[i]));
       });
   avecKK->k_heatflow.template modify<DeviceType>();
-  auto h_qloc = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), qloc);
+  Kokkos::deep_copy(h_qloc, qloc);
   for (int b = 0; b < nbound; b++) qlocal[b] = h_qloc(b);
   if (update_t) {
     // temperature is not in the atom style's per-step forward comm: the fix's (host) forward comm

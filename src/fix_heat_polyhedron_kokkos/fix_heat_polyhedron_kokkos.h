@@ -79,6 +79,7 @@ template <class DeviceType> class FixHeatPolyhedronKokkos : public FixHeatPolyhe
   int nlinks;
   Kokkos::View<double **, Kokkos::LayoutRight, DeviceType> d_plate_h;    // [atom][plate] conductance
   Kokkos::View<double *, DeviceType> d_qloc, d_sum_h;
+  typename Kokkos::View<double *, DeviceType>::HostMirror h_qloc;    // made once (update_tables)
   bool links_on_host;    // the base class's links/plinks vectors hold the device links
 
  public:

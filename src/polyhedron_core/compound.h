@@ -33,8 +33,11 @@ PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, c
 
 // One entry per piece pair with V > 0 (at most max_out), vectors in world axes, centroid relative to
 // x_A. Returns the number written. Spheres: one entry (0,0) for a sphere pair.
-PCORE_FN int overlap_pieces(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out,
-                            int max_out) {
+// cache (optional): a SeparationCache per piece pair, cache[k * stride + l] (k of A, l of B; zero-
+// initialised for a new neighbour pair): the same entries, but a persistent neighbour pair that was
+// separated by a plane or an edge x edge axis costs one support test per piece pair. Spheres ignore it.
+PCORE_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out,
+                                   int max_out, SeparationCache* cache, int stride) {
   if (!supported_pair(A.kind, B.kind) || max_out <= 0) return 0;
   if (A.kind == SHAPE_SPHERE) {
     const Contact c = overlap_sphere_sphere(A.sphere_radius, pa.x, B.sphere_radius, pb.x);
@@ -52,7 +55,8 @@ PCORE_FN int overlap_pieces(const Shape& A, const Pose& pa, const Shape& B, cons
   for (int k = 0; k < A.npieces; ++k)
     for (int l = 0; l < B.npieces; ++l) {
       Contact c;
-      detail::overlap_core<true>(A.piece[k], B.piece[l], r, x, c);
+      if (cache) detail::overlap_core_cached(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l]);
+      else detail::overlap_core<true>(A.piece[k], B.piece[l], r, x, c);
       if (!c.overlap) continue;
       if (n < max_out) {
         out[n].k = k;
@@ -64,31 +68,9 @@ PCORE_FN int overlap_pieces(const Shape& A, const Pose& pa, const Shape& B, cons
   return n;
 }
 
-// overlap_pieces with a SeparationCache per piece pair (cache[k * stride + l], k of A, l of B; zero-
-// initialised for a new neighbour pair): the same entries, but a persistent neighbour pair that was
-// separated by a plane or an edge x edge axis costs one support test per piece pair. Spheres ignore it.
-PCORE_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out,
-                                   int max_out, SeparationCache* cache, int stride) {
-  if (A.kind == SHAPE_SPHERE || !supported_pair(A.kind, B.kind)) return overlap_pieces(A, pa, B, pb, out, max_out);
-  if (max_out <= 0) return 0;
-  Mat3 r;
-  Vec3 x;
-  if (!detail::shape_pair_frame(A, pa, B, pb, r, x)) return 0;
-  const Mat3 ra = quat_to_matrix(pa.q);
-  int n = 0;
-  for (int k = 0; k < A.npieces; ++k)
-    for (int l = 0; l < B.npieces; ++l) {
-      Contact c;
-      detail::overlap_core_cached(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l]);
-      if (!c.overlap) continue;
-      if (n < max_out) {
-        out[n].k = k;
-        out[n].l = l;
-        out[n].c = contact_rotate(c, ra);
-        ++n;
-      }
-    }
-  return n;
+PCORE_FN int overlap_pieces(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out,
+                            int max_out) {
+  return overlap_pieces_cached(A, pa, B, pb, out, max_out, nullptr, 0);
 }
 
 // Sums piece contacts into one per-particle-pair contact: V, S, M_A, scalar area summed, centroid
