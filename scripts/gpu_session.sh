@@ -4,6 +4,9 @@
 # arguments (bench/bed_gpu/run_gpu_bench.sh syntax), all bounded so logs come back before DEADLINE s
 # ($OUT/gpu-logs.tgz and $OUT/session.txt).
 #   DEADLINE=570 scripts/gpu_session.sh [SHAPE NX NZ SETTLE MEASURE]... [np [SHAPE NX NZ SETTLE MEASURE]...]
+# Environment: SKIP_BUILD=1 reuses the build of an earlier call on the same (still warm) machine and
+# skips the tests; NARROW=0 skips the narrow-phase benchmark ("np" then only separates the bed lists);
+# NCU=1 / LB=1 go to bench/bed_gpu/run_gpu_bench.sh.
 set -uo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 DEADLINE="${DEADLINE:-570}"
@@ -16,10 +19,27 @@ exec > >(tee "$LOGS/session.txt") 2>&1
 pack() { cp "$LOGS/session.txt" "$FINAL/" 2>/dev/null; tar czf "$FINAL/gpu-logs.tgz" -C "$LOGS" . 2>/dev/null; }
 trap pack EXIT
 left() { echo $((DEADLINE - SECONDS - ${1:-0})); }
-CTEST_LABELS="${CTEST_LABELS:-kokkos}" timeout "$(left 60)" bash "$REPO/scripts/gpu_build_and_test.sh" > "$OUT/build-and-test.txt" 2>&1
-echo "build-and-test rc=$? at ${SECONDS}s"; tail -5 "$OUT/times.txt" "$OUT/ctest-kokkos.txt" 2>/dev/null
-grep -E "tests passed|Failed|\*\*\*" "$OUT/ctest-kokkos.txt" 2>/dev/null | head -20
 so="$REPO/build/polyhedron/plugin/polyhedronplugin.so"
+if [[ ${SKIP_BUILD:-0} == 1 && -f "$so" ]]; then
+  echo "build reused (SKIP_BUILD=1)"; nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
+else
+  CTEST_LABELS="${CTEST_LABELS:-kokkos}" timeout "$(left 60)" bash "$REPO/scripts/gpu_build_and_test.sh" > "$OUT/build-and-test.txt" 2>&1
+  echo "build-and-test rc=$? at ${SECONDS}s"; tail -5 "$OUT/times.txt" "$OUT/ctest-kokkos.txt" 2>/dev/null
+  grep -E "tests passed|Failed|\*\*\*" "$OUT/ctest-kokkos.txt" 2>/dev/null | head -20
+  # newton_pair on (refused on GPU builds): the CPU-vs-/kk comparison of lammps.kokkos_pair_newton_on_kk
+  # with the refusal lifted, to validate patches/lammps-29Sep2021-npair-kokkos-size-newton-gpu.patch
+  if [[ -f "$so" ]]; then
+    D="$REPO/tests/lammps/decks"; T="$REPO/build/polyhedron/tests/lammps/tmp"; mkdir -p "$T"
+    V=(-var dir "$D" -var tmp "$T" -var case bed -var newton on -var mu 0)
+    python3 "$REPO/tests/lammps/run_deck.py" --expect "^KKPAIR_REF_WRITTEN bed$" -- -in "$D/kokkos_pair_bed.in" \
+      "${V[@]}" -var mode write > "$OUT/newton-on-cpu.txt" 2>&1
+    POLYHEDRON_KK_NEWTON_GPU=1 python3 "$REPO/tests/lammps/run_deck.py" --count "14:^KKPAIR_OK" --reject KKPAIR_BAD \
+      -- -k on g 1 -sf kk -pk kokkos neigh half newton on -in "$D/kokkos_pair_bed.in" "${V[@]}" -var mode compare \
+      > "$OUT/newton-on-gpu.txt" 2>&1
+    echo "newton on, GPU vs CPU: rc=$? ($(grep -c '^KKPAIR_OK' "$OUT/newton-on-gpu.txt") of 14 numbers within 1e-10)"
+    grep -E "^KKPAIR_BAD|DECK CHECK" "$OUT/newton-on-gpu.txt" | head -8
+  fi
+fi
 if [[ -f "$so" ]]; then
   cuobjdump --dump-resource-usage "$so" 2>&1 | c++filt > "$OUT/resource-usage.txt"
   grep -B1 "REG" "$OUT/resource-usage.txt" | grep -A1 -E "Pair|Wall|NVE|Heat|Polyhedron" | grep -oE "REG:[0-9]+ STACK:[0-9]+ SHARED:[0-9]+ LOCAL:[0-9]+" | sort | uniq -c | sort -rn | head -12
@@ -36,7 +56,7 @@ bed() {
 }
 bed first "${first[@]}"
 # narrow-phase throughput (bench/narrow_phase_kk), ~2 min
-if [[ -f "$so" && $(left 150) -gt 0 ]]; then
+if [[ ${NARROW:-1} == 1 && -f "$so" && $(left 150) -gt 0 ]]; then
   timeout "$(left 60)" bash "$REPO/bench/narrow_phase_kk/run_gpu_narrow_phase.sh" > "$OUT/narrow-phase-kk.txt" 2>&1
   echo "narrow phase rc=$? at ${SECONDS}s"; grep -E "^\|" "$OUT/narrow_phase_kk/narrow_phase_kk.md" 2>/dev/null | head -30
 fi

@@ -40,10 +40,24 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
       '{printf "measure %s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, $12, $9, $4, $12*$9/$4}'
   done
   grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-$shape-$nx-$nz-measure3.txt" | sed "s/^/measure $shape: /"
-  # the register-capped convex kernel (POLYHEDRON_KK_LAUNCH_BOUNDS=1, docs/dev/kokkos.md), same bed
-  POLYHEDRON_KK_LAUNCH_BOUNDS=1 "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
-    -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/bed-$shape-$nx-$nz-measure-lb.txt" 2>&1
-  grep -E "^Loop time" "$LOGS/bed-$shape-$nx-$nz-measure-lb.txt" | awk -v s="$shape" \
-    '{printf "measure %s launch-bounds(128,4): %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, $12, $9, $4, $12*$9/$4}'
+  grep -h -E "^BED_STATE" "$LOGS/bed-$shape-$nx-$nz-measure3.txt" | sed "s/^/measure $shape: /"
+  # LB=1: the register-capped convex kernel (POLYHEDRON_KK_LAUNCH_BOUNDS=1, docs/dev/kokkos.md), same bed
+  if [[ ${LB:-0} == 1 ]]; then
+    POLYHEDRON_KK_LAUNCH_BOUNDS=1 "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
+      -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/bed-$shape-$nx-$nz-measure-lb.txt" 2>&1
+    grep -E "^Loop time" "$LOGS/bed-$shape-$nx-$nz-measure-lb.txt" | awk -v s="$shape" \
+      '{printf "measure %s launch-bounds(128,4): %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, $12, $9, $4, $12*$9/$4}'
+  fi
+  # NCU=1: Nsight Compute on one launch of the pair kernel of this bed (occupancy, limiters, memory)
+  if [[ ${NCU:-0} == 1 ]] && command -v ncu > /dev/null; then
+    timeout 240 ncu --kernel-name-base demangled --kernel-name "regex:PairPolyhedronVolumeKokkos.*Tag(Convex|Pieces)" \
+      --launch-skip 20 --launch-count 1 --section SpeedOfLight --section Occupancy --section LaunchStats \
+      --section MemoryWorkloadAnalysis --section WarpStateStats --section SchedulerStats \
+      "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
+      -var in "$rst" -var radius "$r" -var measure 40 > "$LOGS/ncu-$shape-$nx-$nz.txt" 2>&1
+    echo "ncu $shape rc=$?"
+    grep -E "Achieved Occupancy|Theoretical Occupancy|Block Limit|Registers Per|Compute \(SM\) Throughput|Memory Throughput|Duration|Eligible Warps|No Eligible|Local Memory|L1/TEX Hit|Warp Cycles Per Issued" \
+      "$LOGS/ncu-$shape-$nx-$nz.txt" | head -24 | sed "s/^/ncu $shape: /"
+  fi
   rm -f "$rst"
 done 2>&1 | tee "$LOGS/bench-summary.txt"

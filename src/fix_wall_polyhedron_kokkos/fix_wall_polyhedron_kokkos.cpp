@@ -170,11 +170,13 @@ template <class DeviceType> void FixWallPolyhedronKokkos<DeviceType>::wall_force
 /* per-atom history on the host (sorting, exchange, restart): the base class's code on the DualView's
    host side, synced before and marked modified after -------------------------------------------- */
 
+// DualView::resize keeps only the newest side's data (with neither marked newer: the device's, and a
+// fresh, empty host mirror on CUDA), so the device is made newest first; host users sync before use
 template <class DeviceType> void FixWallPolyhedronKokkos<DeviceType>::grow_arrays(int nmax)
 {
-  k_history.template sync<LMPHostType>();
+  k_history.template sync<DeviceType>();
+  k_history.template modify<DeviceType>();
   memoryKK->grow_kokkos(k_history, history, nmax, nhist, "wall/polyhedron/kk:history");
-  k_history.template modify<LMPHostType>();
 }
 
 template <class DeviceType> void FixWallPolyhedronKokkos<DeviceType>::copy_arrays(int i, int j, int delflag)

@@ -1,18 +1,23 @@
-/* fix NEIGH_HISTORY_PV/KK (internal; created by pair_style polyhedron/volume/kk): LAMMPS 29Sep2021's
-   fix neigh/history/kk with two repairs, both found by tests/lammps/kokkos_pair.cmake:
-   - copy_arrays() (used by atom sorting and by exchange to fill holes) copies ONE double per partner
-     instead of the partner's dnum doubles (valuepartner[j][m] = valuepartner[i][m]); with the
-     polyhedron history (dnum = 6 P^2) that scrambles the tangential springs at every sort;
-   - pre_exchange() grows the partner arrays when an atom has more than maxpartner (8 at first)
-     contacts, but keeps using its old device views (d_partner/d_valuepartner are refreshed only in
-     grow_arrays()): out-of-bounds writes and lost springs in dense packings. Here pre_exchange()
-     first counts the partners of every atom on the device and, when they do not fit, grows the
-     arrays through grow_arrays() (which refreshes the views), so the stock loop never resizes.
-   Everything else is the stock fix.
-   Known limits of the stock fix that this one keeps (documented in docs/dev/kokkos.md): pre_exchange
-   fills the partner arrays on the device without marking them modified, and sort/exchange work on the
-   host copies, so on a GPU build (separate memory) the history survives neither atom sorting nor
-   atom migration between ranks: init() refuses those cases there instead of giving wrong springs. */
+/* fix NEIGH_HISTORY_PV/KK (internal; created by pair_style polyhedron/volume/kk): the per-contact
+   history of the /kk pair style, device resident. It is LAMMPS 29Sep2021's fix neigh/history/kk
+   (same data: firstflag/firstvalue per neighbour on the device, npartner/partner/valuepartner per atom
+   in DualViews) rewritten with its bugs repaired; each was found by a test of tests/lammps:
+   - copy_arrays() (atom sorting, holes left by exchange) copied ONE double per partner instead of
+     dnum: the tangential springs were scrambled at every sort (kokkos_pair_bed, OpenMP);
+   - pre_exchange() grew the partner arrays when an atom had more than maxpartner contacts but kept
+     its old device views: out-of-bounds writes and lost springs in dense packings (kokkos_pair_box).
+     Here the partners of every atom are counted first and the arrays grown before the fill;
+   - the partner arrays were filled on the device without being marked modified, while sorting,
+     exchange and restart read the host copies: with separate device memory (CUDA) the history did not
+     survive a sort or a migration; post_neighbor() never synced them back to the device either;
+   - grow_arrays() synced the host, resized, and marked the host modified: Kokkos 3.4's DualView::resize
+     keeps the device data and hands back a fresh, empty host mirror when neither side is newer, so on
+     CUDA the empty host copy became "newest" (the atom style's grow() has the same trap; it makes the
+     device newest first, as done here);
+   - unpack_restart() was the CPU fix's, which points partner[i] into its own page memory: the /kk
+     fix's DualViews never saw the restart data, so read_restart lost every spring on every backend.
+   The rule kept throughout: host readers sync to the host, host writers also mark the host modified,
+   device kernels sync to and mark the device. */
 #ifdef FIX_CLASS
 // clang-format off
 FixStyle(NEIGH_HISTORY_PV/KK,FixNeighHistoryPolyhedronKokkos<LMPDeviceType>);
@@ -24,16 +29,41 @@ FixStyle(NEIGH_HISTORY_PV/KK/HOST,FixNeighHistoryPolyhedronKokkos<LMPHostType>);
 #ifndef LMP_FIX_NEIGH_HISTORY_POLYHEDRON_KOKKOS_H
 #define LMP_FIX_NEIGH_HISTORY_POLYHEDRON_KOKKOS_H
 
-#include "fix_neigh_history_kokkos.h"
+#include "fix_neigh_history.h"
+#include "kokkos_type.h"
 
 namespace LAMMPS_NS {
 
-template <class DeviceType> class FixNeighHistoryPolyhedronKokkos : public FixNeighHistoryKokkos<DeviceType> {
+template <class DeviceType> class FixNeighHistoryPolyhedronKokkos : public FixNeighHistory {
  public:
   FixNeighHistoryPolyhedronKokkos(class LAMMPS *, int, char **);
+  ~FixNeighHistoryPolyhedronKokkos() override;
+
   void init() override;
   void pre_exchange() override;
+  void setup_post_neighbor() override;
+  void post_neighbor() override;
+  double memory_usage() override;
+  void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+
+  // per neighbour-list entry, written by the pair style's kernel
+  typename DAT::tdual_int_2d k_firstflag;
+  typename DAT::tdual_float_2d k_firstvalue;
+
+ private:
+  typename ArrayTypes<DeviceType>::tdual_int_1d k_npartner;
+  typename ArrayTypes<DeviceType>::tdual_tagint_2d k_partner;
+  typename ArrayTypes<DeviceType>::tdual_float_2d k_valuepartner;
+  template <class Space> void sync_partners();
+  template <class Space> void modify_partners();
+  void ensure_maxpartner(int need);
 };
 
 }    // namespace LAMMPS_NS

@@ -5,7 +5,7 @@
 #include "comm.h"
 #include "compute.h"
 #include "error.h"
-#include "fix_neigh_history_kokkos.h"
+#include "fix_neigh_history_polyhedron_kokkos.h"
 #include "force.h"
 #include "kokkos.h"
 #include "memory_kokkos.h"
@@ -259,7 +259,7 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::init_st
 
   PairPolyhedronVolume::init_style();    // checks, type tables, history fix (history_fix_style()), request
 
-  fix_historyKK = dynamic_cast<FixNeighHistoryKokkos<DeviceType> *>(fix_history);
+  fix_historyKK = dynamic_cast<FixNeighHistoryPolyhedronKokkos<DeviceType> *>(fix_history);
   if (!fix_historyKK)
     error->all(FLERR, "pair_style polyhedron/volume/kk: its history fix is not a Kokkos fix (was the "
                "pair style changed between runs? define it again with pair_style)");
@@ -305,8 +305,10 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::setup()
   // CPU style's trajectory (test lammps.kokkos_pair_newton_on_kk: 1e-2 relative after 1200 steps, 82 vs
   // 80 contacts) while OpenMP agrees to 1e-14. Likely cause, found afterwards by reading the code: the
   // size-neighbour GPU list build drops cross-bin pairs with j < i under newton on
-  // (patches/lammps-29Sep2021-npair-kokkos-size-newton-gpu.patch). Refused until that test passes on a GPU.
-  if (std::is_same<DeviceType, LMPDeviceType>::value)
+  // (patches/lammps-29Sep2021-npair-kokkos-size-newton-gpu.patch). Refused until that test passes on a GPU;
+  // POLYHEDRON_KK_NEWTON_GPU=1 lets the validation run (scripts/gpu_session.sh) through.
+  const char *allow = getenv("POLYHEDRON_KK_NEWTON_GPU");
+  if (std::is_same<DeviceType, LMPDeviceType>::value && !(allow && strcmp(allow, "1") == 0))
     error->all(FLERR, "pair_style polyhedron/volume/kk: newton_pair on is not validated on the GPU (it "
                "disagrees with the CPU style); use newton off (-pk kokkos neigh half newton off)");
 #endif

@@ -45,7 +45,7 @@ PairStyle(polyhedron/volume/kk/host,PairPolyhedronVolumeKokkos<LMPHostType>);
 
 namespace LAMMPS_NS {
 
-template <class DeviceType> class FixNeighHistoryKokkos;
+template <class DeviceType> class FixNeighHistoryPolyhedronKokkos;
 
 // Doubles per contact record on the device: i, j, V, A_c, S_area, normal(3), dc(3), force(3)
 constexpr int kPPVRecord = 14;
@@ -134,7 +134,7 @@ template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhe
 
  protected:
   class AtomVecPolyhedronKokkos *avecKK;
-  FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
+  FixNeighHistoryPolyhedronKokkos<DeviceType> *fix_historyKK;
   int neighflag;
   int params_dirty;
   int launch_bounded;    // POLYHEDRON_KK_LAUNCH_BOUNDS=1: the register-capped convex kernel

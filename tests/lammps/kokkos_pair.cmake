@@ -58,6 +58,20 @@ deck_test(lammps.kokkos_pair_restitution_face LABELS kokkos ARGS
   --expect "pair polyhedron/volume/kk, perpetual"
   -- ${KK_ARGS1} newton off -in ${DECKS}/pair_restitution_face.in ${VARS})
 
+# restart through the /kk styles: the pair_restart deck (crossp + cubes, history in the restart file);
+# the continued and the restarted run must agree (bitwise on the host backends; 1e-10 on CUDA, where
+# the atomic force sums have no fixed order). Before the history fix's own unpack_restart() the
+# restarted run started without springs.
+if(LAMMPS_KOKKOS_CUDA)
+  set(_restart_same --close STATE:1e-10)
+else()
+  set(_restart_same --identical STATE)
+endif()
+deck_test(lammps.kokkos_pair_restart LABELS kokkos ARGS ${_restart_same}
+  --expect "restoring pair style polyhedron/volume/kk from restart"
+  --expect "All restart file peratom fix info was re-assigned" --expect "pair polyhedron/volume/kk, perpetual"
+  -- ${KK_ARGS1} newton off -in ${DECKS}/pair_restart.in ${VARS} -var rname pair_restart_kk)
+
 # (fix heat/polyhedron/kk on the /kk pair's device contact records: heat.cmake's kokkos.heat.* tests)
 
 foreach(w "wall_rest|^REST_OK$" "wall_drop|^RESTITUTION_OK$" "wall_slide|^SLIDE_OK$" "wall_edge|^EDGE45_OK$"

@@ -31,6 +31,9 @@ def main():
     ap.add_argument("--same", action="append", default=[])
     ap.add_argument("--count", action="append", default=[])
     ap.add_argument("--identical", action="append", default=[])
+    # NAME:TOL: every line starting with NAME agrees with the first one, value by value, within the
+    # relative tolerance TOL (runs whose summation order is not fixed: atomics on a GPU)
+    ap.add_argument("--close", action="append", default=[])
     ap.add_argument("--fail", action="store_true")
     ap.add_argument("--cwd", default=None)
     ap.add_argument("--timeout", type=float, default=600)
@@ -80,6 +83,22 @@ def main():
             problems.append(f"{name}: expected at least 2 lines, got {len(lines)}")
         elif len(set(lines)) != 1:
             problems.append(f"{name}: lines differ:\n    " + "\n    ".join(lines))
+    for spec in a.close:
+        name, tol = spec.rsplit(":", 1)
+        rows = [[float(v) for v in ln.split()[1:]] for ln in out.splitlines() if ln.split()[:1] == [name]]
+        if len(rows) < 2:
+            problems.append(f"{name}: expected at least 2 lines, got {len(rows)}")
+            continue
+        worst = 0.0
+        for row in rows[1:]:
+            if len(row) != len(rows[0]):
+                problems.append(f"{name}: {len(row)} values, expected {len(rows[0])}")
+                continue
+            for v, ref in zip(row, rows[0]):
+                worst = max(worst, abs(v - ref) / max(abs(ref), abs(v), 1e-300))
+        print(f"{name}: largest relative difference {worst:.3e} (tolerance {tol})")
+        if worst > float(tol):
+            problems.append(f"{name}: relative difference {worst:.3e} > {tol}")
     if problems:
         print("\nDECK CHECK FAILED:\n  " + "\n  ".join(problems))
         return 1
