@@ -35,7 +35,9 @@ t2=$(date +%s)
 echo "deps (Kokkos+LAMMPS, CUDA) build: $((t1 - t0)) s; plugin build: $((t2 - t1)) s; jobs $JOBS" | tee "$LOGS/times.txt"
 if [[ $rc -eq 0 ]]; then
   # no MPI, no venv there: the regression/python/long cases are for the CPU machines
-  (cd "$REPO/build/polyhedron" && ctest -j 8 -L "${CTEST_LABELS:-kokkos|lammps}" -LE "long|regression|python" --timeout 300 \
+  # CTEST_REGEX: only the tests matching it (e.g. the ones a change touched), instead of CTEST_LABELS
+  sel=(-L "${CTEST_LABELS:-kokkos|lammps}"); [[ -n "${CTEST_REGEX:-}" ]] && sel=(-R "$CTEST_REGEX")
+  (cd "$REPO/build/polyhedron" && ctest -j 12 "${sel[@]}" -LE "long|regression|python" --timeout 300 \
      --output-on-failure 2>&1) | tee "$LOGS/ctest-kokkos.txt" || rc=1
   grep -q "100% tests passed" "$LOGS/ctest-kokkos.txt" || rc=1
 fi

@@ -26,19 +26,6 @@ else
   CTEST_LABELS="${CTEST_LABELS:-kokkos}" timeout "$(left 60)" bash "$REPO/scripts/gpu_build_and_test.sh" > "$OUT/build-and-test.txt" 2>&1
   echo "build-and-test rc=$? at ${SECONDS}s"; tail -5 "$OUT/times.txt" "$OUT/ctest-kokkos.txt" 2>/dev/null
   grep -E "tests passed|Failed|\*\*\*" "$OUT/ctest-kokkos.txt" 2>/dev/null | head -20
-  # newton_pair on (refused on GPU builds): the CPU-vs-/kk comparison of lammps.kokkos_pair_newton_on_kk
-  # with the refusal lifted, to validate patches/lammps-29Sep2021-npair-kokkos-size-newton-gpu.patch
-  if [[ -f "$so" ]]; then
-    D="$REPO/tests/lammps/decks"; T="$REPO/build/polyhedron/tests/lammps/tmp"; mkdir -p "$T"
-    V=(-var dir "$D" -var tmp "$T" -var case bed -var newton on -var mu 0)
-    python3 "$REPO/tests/lammps/run_deck.py" --expect "^KKPAIR_REF_WRITTEN bed$" -- -in "$D/kokkos_pair_bed.in" \
-      "${V[@]}" -var mode write > "$OUT/newton-on-cpu.txt" 2>&1
-    POLYHEDRON_KK_NEWTON_GPU=1 python3 "$REPO/tests/lammps/run_deck.py" --count "14:^KKPAIR_OK" --reject KKPAIR_BAD \
-      -- -k on g 1 -sf kk -pk kokkos neigh half newton on -in "$D/kokkos_pair_bed.in" "${V[@]}" -var mode compare \
-      > "$OUT/newton-on-gpu.txt" 2>&1
-    echo "newton on, GPU vs CPU: rc=$? ($(grep -c '^KKPAIR_OK' "$OUT/newton-on-gpu.txt") of 14 numbers within 1e-10)"
-    grep -E "^KKPAIR_BAD|DECK CHECK" "$OUT/newton-on-gpu.txt" | head -8
-  fi
 fi
 if [[ -f "$so" ]]; then
   cuobjdump --dump-resource-usage "$so" 2>&1 | c++filt > "$OUT/resource-usage.txt"

@@ -286,9 +286,13 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::init_st
   rec_step = -1;
 }
 
-// newton_pair on: the stock fix neigh/history/kk of LAMMPS 29Sep2021 has no reverse communication of
-// the history of pairs with ghost atoms (the CPU fix has), so a contact whose pair moves to the other
-// atom's list at a re-neighbouring loses its tangential spring. Without friction there is no history.
+// newton_pair on: fix NEIGH_HISTORY_PV/KK, like the stock fix neigh/history/kk it follows, has no
+// reverse communication of the history of pairs with ghost atoms (the CPU fix has), so a contact whose
+// pair moves to the other atom's list at a re-neighbouring loses its tangential spring. Without
+// friction there is no history. On a GPU, newton on needs
+// patches/lammps-29Sep2021-npair-kokkos-size-newton-gpu.patch (the size-neighbour GPU build dropped
+// cross-bin pairs with j < i): with it, lammps.kokkos_pair_newton_on_kk agrees with the CPU style to
+// 1e-10 on an H100 (session 5; without it 1e-2 and 82 vs 80 contacts after 1200 steps, session 4).
 template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::setup()
 {
   PairPolyhedronVolume::setup();
@@ -297,21 +301,9 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::setup()
     for (int u = t; u <= atom->ntypes; u++)
       if (mu[t][u] > 0.0)
         error->all(FLERR, "pair_style polyhedron/volume/kk: newton_pair on loses the tangential history of "
-                   "contacts with ghost atoms (LAMMPS 29Sep2021's fix neigh/history/kk does not reverse-"
-                   "communicate it); use newton off (-pk kokkos neigh half newton off), or mu 0 (types {} {} "
+                   "contacts with ghost atoms (its history fix, like LAMMPS 29Sep2021's fix neigh/history/kk, "
+                   "does not reverse-communicate it); use newton off (-pk kokkos neigh half newton off), or mu 0 (types {} {} "
                    "have mu {})", t, u, mu[t][u]);
-#ifdef LMP_KOKKOS_GPU
-  // measured on an H100 (session 4): with newton_pair on, even without friction, the GPU run leaves the
-  // CPU style's trajectory (test lammps.kokkos_pair_newton_on_kk: 1e-2 relative after 1200 steps, 82 vs
-  // 80 contacts) while OpenMP agrees to 1e-14. Likely cause, found afterwards by reading the code: the
-  // size-neighbour GPU list build drops cross-bin pairs with j < i under newton on
-  // (patches/lammps-29Sep2021-npair-kokkos-size-newton-gpu.patch). Refused until that test passes on a GPU;
-  // POLYHEDRON_KK_NEWTON_GPU=1 lets the validation run (scripts/gpu_session.sh) through.
-  const char *allow = getenv("POLYHEDRON_KK_NEWTON_GPU");
-  if (std::is_same<DeviceType, LMPDeviceType>::value && !(allow && strcmp(allow, "1") == 0))
-    error->all(FLERR, "pair_style polyhedron/volume/kk: newton_pair on is not validated on the GPU (it "
-               "disagrees with the CPU style); use newton off (-pk kokkos neigh half newton off)");
-#endif
 }
 
 template <class DeviceType> double PairPolyhedronVolumeKokkos<DeviceType>::init_one(int i, int j)

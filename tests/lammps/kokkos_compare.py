@@ -46,6 +46,9 @@ def compare_lines(what, a, b, rtol, problems, worst):
             problems.append(f"{what}: '{la}' vs '{lb}'")
             continue
         for x, y in zip(wa, wb):
+            # key=value words: the same key, then the values as numbers
+            if "=" in x and "=" in y and x.split("=", 1)[0] == y.split("=", 1)[0]:
+                x, y = x.split("=", 1)[1], y.split("=", 1)[1]
             if NUM.match(x) and NUM.match(y):
                 fx, fy = float(x), float(y)
                 d = abs(fx - fy)

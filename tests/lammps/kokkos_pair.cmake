@@ -38,11 +38,7 @@ endforeach()
 deck_test(lammps.kokkos_pair_newton_on_cpu LABELS kokkos ARGS --expect "^KKPAIR_REF_WRITTEN bed$"
   -- -in ${KK_DECK} ${VARS} -var case bed -var mode write -var newton on -var mu 0)
 set_tests_properties(lammps.kokkos_pair_newton_on_cpu PROPERTIES FIXTURES_SETUP kokkos_pair_newton_on)
-if(LAMMPS_KOKKOS_CUDA)    # refused on the GPU (see the pair style's setup())
-  set(NEWTON_ON_EXPECT --fail --expect "ERROR: pair_style polyhedron/volume/kk: newton_pair on is not validated on the GPU")
-else()
-  set(NEWTON_ON_EXPECT --count "14:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED})
-endif()
+set(NEWTON_ON_EXPECT --count "14:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED})
 deck_test(lammps.kokkos_pair_newton_on_kk LABELS kokkos ARGS
   ${NEWTON_ON_EXPECT}
   -- ${KK_ARGS} newton on -in ${KK_DECK} ${VARS} -var case bed -var mode compare -var newton on -var mu 0)
