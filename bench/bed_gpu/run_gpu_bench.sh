@@ -50,7 +50,7 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
   fi
   # NCU=1: Nsight Compute on one launch of the pair kernel of this bed (occupancy, limiters, memory)
   if [[ ${NCU:-0} == 1 ]] && command -v ncu > /dev/null; then
-    timeout 240 ncu --kernel-name-base demangled --kernel-name "regex:PairPolyhedronVolumeKokkos.*Tag(Convex|Pieces)" \
+    timeout 240 ncu --kernel-name-base demangled --kernel-name "regex:PairPolyhedronVolumeKernel.*Tag(Convex|Pieces)" \
       --launch-skip 20 --launch-count 1 --section SpeedOfLight --section Occupancy --section LaunchStats \
       --section MemoryWorkloadAnalysis --section WarpStateStats --section SchedulerStats \
       "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \

@@ -92,4 +92,19 @@ if(LAMMPS_WITH_MPI)
     --expect "links from the device contact records of pair polyhedron/volume/kk"
     -- ${KK_ARGS1} newton off -in ${KK_DECK} ${VARS} -var case heat -var mode compare)
   set_tests_properties(lammps.kokkos_pair_heat_kk_np2 PROPERTIES FIXTURES_REQUIRED kokkos_pair_heat)
+  # issue #7 on the CPU: MPI x Kokkos on 4 ranks (a 2 x 2 grid; the deck numbers atoms by position,
+  # so IDs, orientations and groups do not depend on the rank count) against the one-rank CPU run:
+  # the dense gas, the compound gas, and the walled bed with heat (boundary flows to 1e-10)
+  foreach(c bed compound heat)
+    set(_n 14)
+    set(_extra)
+    if(c STREQUAL "heat")
+      set(_n 18)
+      set(_extra --expect "links from the device contact records of pair polyhedron/volume/kk")
+    endif()
+    deck_test(lammps.kokkos_pair_${c}_kk_np4 LABELS "kokkos;mpi" ARGS --np 4
+      --expect "(1 by 2 by 2|2 by 2 by 1) MPI processor grid" --count "${_n}:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED} ${_extra}
+      -- ${KK_ARGS1} newton off -in ${KK_DECK} ${VARS} -var case ${c} -var mode compare)
+    set_tests_properties(lammps.kokkos_pair_${c}_kk_np4 PROPERTIES FIXTURES_REQUIRED kokkos_pair_${c})
+  endforeach()
 endif()
