@@ -29,9 +29,19 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
   fi
   r=${RADIUS[$shape]}
   rst="$LOGS/$shape-$nx-$nz.restart"
-  "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.settle_polyhedra" -var shape "$shape" \
-    -var radius "$r" -var nx "$nx" -var nz "$nz" -var settle "$settle" -var out "$rst" \
-    > "$LOGS/bed-$shape-$nx-$nz-settle.txt" 2>&1
+  # KEEP=1 keeps the bed after the case in build/gpu-restarts; RESUME=1 continues settling a kept bed
+  # by SETTLE more steps instead of releasing a new lattice (a settle longer than one device call)
+  kept="$REPO/build/gpu-restarts/$shape-$nx-$nz.restart"
+  if [[ ${RESUME:-0} == 1 && -f "$kept" ]]; then
+    "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" -var in "$kept" \
+      -var radius "$r" -var measure "$settle" -var keep 1 -var out "$rst" > "$LOGS/bed-$shape-$nx-$nz-settle.txt" 2>&1
+    echo "settle $shape: resumed from $kept"
+  else
+    "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.settle_polyhedra" -var shape "$shape" \
+      -var radius "$r" -var nx "$nx" -var nz "$nz" -var settle "$settle" -var out "$rst" \
+      > "$LOGS/bed-$shape-$nx-$nz-settle.txt" 2>&1
+  fi
+  grep -h -E "^BED_STATE" "$LOGS/bed-$shape-$nx-$nz-settle.txt" | sed "s/^/settle $shape: /"
   grep -E "^Loop time|^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-$shape-$nx-$nz-settle.txt" | sed "s/^/settle $shape: /"
   for rep in 1 2 3; do
     "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" -var in "$rst" \
@@ -59,5 +69,6 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
     grep -E "Achieved Occupancy|Theoretical Occupancy|Block Limit|Registers Per|Compute \(SM\) Throughput|Memory Throughput|Duration|Eligible Warps|No Eligible|Local Memory|L1/TEX Hit|Warp Cycles Per Issued" \
       "$LOGS/ncu-$shape-$nx-$nz.txt" | head -24 | sed "s/^/ncu $shape: /"
   fi
+  if [[ ${KEEP:-0} == 1 && -f "$rst" ]]; then mkdir -p "$(dirname "$kept")" && cp "$rst" "$kept"; fi
   rm -f "$rst"
 done 2>&1 | tee "$LOGS/bench-summary.txt"

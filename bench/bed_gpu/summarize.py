@@ -23,6 +23,7 @@ SHARE = re.compile(r"^measure (\w+): (Pair|Comm|Modify) +\|.*\| +([\d.]+)$")
 STATE = re.compile(r"^measure (\w+): BED_STATE atoms (\d+) ke_per_particle (\S+) J")
 SPHERE_KE = re.compile(r"^SPHERES_SETTLED ke_per_particle (\S+) J")
 SETTLE = re.compile(r"^settle (\w+): Loop time of \S+ on \d+ procs for (\d+) steps with (\d+) atoms")
+RESUMED = re.compile(r"^settle (\w+): resumed from")
 LOOP = re.compile(r"^Loop time of \S+ on \d+ procs for (\d+) steps with (\d+) atoms")
 
 
@@ -45,8 +46,12 @@ def parse(folder, card):
             line = line.rstrip()
             if m := SPHERE_KE.match(line):
                 pending_ke = float(m.group(1))
+            elif m := RESUMED.match(line):
+                settle[m.group(1)] = "resumed"
             elif m := SETTLE.match(line):
-                settle[m.group(1)] = int(m.group(2))
+                # a resumed bed (RESUME=1): the steps of this call only; earlier calls' logs have the rest
+                prev = settle.get(m.group(1))
+                settle[m.group(1)] = f"{m.group(2)} more (resumed)" if prev == "resumed" else int(m.group(2))
             elif m := MEASURE.match(line):
                 shape, atoms = m.group(1), int(m.group(2))
                 if cur is None or cur["shape"] != shape or cur["atoms"] != atoms:
@@ -122,7 +127,8 @@ def main():
                 "Pair % | Comm % | Modify % | cost vs spheres | log |\n")
         f.write("|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in uniq:
-            cost = f"{r['cost']:.2f} (spheres {r['base_atoms']})" if "cost" in r else "1 (baseline)"
+            cost = (f"{r['cost']:.2f} (spheres {r['base_atoms']})" if "cost" in r
+                    else "1 (baseline)" if r["shape"] == "spheres" else "")
             ke = f"{r['ke']:.1e}" if r.get("ke") is not None else ""
             f.write(f"| {r['shape']} | {r['atoms']} | {r.get('settle') or ''} | {r['steps']} | {r['mean']:.3e} | "
                     f"{r['sd']:.1e} | {ke} | {r.get('pair', '')} | {r.get('comm', '')} | {r.get('modify', '')} | "
