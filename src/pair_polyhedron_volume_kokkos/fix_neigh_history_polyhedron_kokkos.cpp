@@ -4,12 +4,14 @@
 #include "atom_kokkos.h"
 #include "atom_masks.h"
 #include "error.h"
+#include "force.h"
 #include "memory_kokkos.h"
 #include "modify.h"
 #include "neigh_list_kokkos.h"
 #include "pair.h"
 
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -132,6 +134,12 @@ FixNeighHistoryPolyhedronKokkos<DeviceType>::FixNeighHistoryPolyhedronKokkos(LAM
   valuepartner = nullptr;
   maxpartner = 8;
   grow_arrays(atom->nmax);
+
+  // restart data under the CPU fix's style name, in its record orientation (pack/unpack_restart): a
+  // restart written by pair polyhedron/volume continues under -sf kk with its springs, and back
+  // (LAMMPS matches per-atom restart data by fix ID and style)
+  delete[] style;
+  style = utils::strdup("NEIGH_HISTORY");
 }
 
 template <class DeviceType> FixNeighHistoryPolyhedronKokkos<DeviceType>::~FixNeighHistoryPolyhedronKokkos()
@@ -329,11 +337,26 @@ template <class DeviceType> int FixNeighHistoryPolyhedronKokkos<DeviceType>::unp
   return m;
 }
 
-// restart: FixNeighHistory::write_restart() runs pre_exchange() (virtual: the device fill above) first
+// restart: FixNeighHistory::write_restart() runs pre_exchange() (virtual: the device fill above) first.
+// Records are written as the CPU fix keeps them, in the owner's orientation (the owner as the first
+// body): the same as this fix's body-A orientation when the owner has the lower tag, else the pair's
+// transfer_history() of it (negated, piece slots transposed; it is its own inverse).
+template <class DeviceType> void FixNeighHistoryPolyhedronKokkos<DeviceType>::owner_orientation(tagint owner, tagint other,
+                                                                                               double *v)
+{
+  if (owner < other) return;
+  Pair *p = pair ? pair : force->pair;    // unpack_restart runs while the pair creates this fix
+  if (!p) error->one(FLERR, "fix NEIGH_HISTORY_PV/KK: restart data without a pair style");
+  std::vector<double> tmp(v, v + dnum);
+  p->transfer_history(tmp.data(), v);
+}
+
 template <class DeviceType> int FixNeighHistoryPolyhedronKokkos<DeviceType>::pack_restart(int i, double *buf)
 {
   sync_partners<LMPHostType>();
-  return FixNeighHistory::pack_restart(i, buf);
+  const int n = FixNeighHistory::pack_restart(i, buf);
+  for (int m = 0; m < npartner[i]; m++) owner_orientation(atom->tag[i], partner[i][m], &buf[3 + m * (dnum + 1)]);
+  return n;
 }
 
 template <class DeviceType> int FixNeighHistoryPolyhedronKokkos<DeviceType>::size_restart(int i)
@@ -355,6 +378,7 @@ template <class DeviceType> void FixNeighHistoryPolyhedronKokkos<DeviceType>::un
   for (int n = 0; n < np; n++) {
     partner[nlocal][n] = static_cast<tagint>(extra[nlocal][m++]);
     memcpy(&valuepartner[nlocal][dnum * n], &extra[nlocal][m], dnumbytes);
+    owner_orientation(atom->tag[nlocal], partner[nlocal][n], &valuepartner[nlocal][dnum * n]);
     m += dnum;
   }
   modify_partners<LMPHostType>();

@@ -16,6 +16,8 @@
      device newest first, as done here);
    - unpack_restart() was the CPU fix's, which points partner[i] into its own page memory: the /kk
      fix's DualViews never saw the restart data, so read_restart lost every spring on every backend.
+   Restart data are written under the CPU fix's style name (NEIGH_HISTORY) and record orientation, so
+   restart files move between pair polyhedron/volume and polyhedron/volume/kk with their springs.
    The rule kept throughout: host readers sync to the host, host writers also mark the host modified,
    device kernels sync to and mark the device. */
 #ifdef FIX_CLASS
@@ -64,6 +66,7 @@ template <class DeviceType> class FixNeighHistoryPolyhedronKokkos : public FixNe
   template <class Space> void sync_partners();
   template <class Space> void modify_partners();
   void ensure_maxpartner(int need);
+  void owner_orientation(tagint owner, tagint other, double *v);
 };
 
 }    // namespace LAMMPS_NS

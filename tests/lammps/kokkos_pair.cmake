@@ -68,6 +68,19 @@ deck_test(lammps.kokkos_pair_restart LABELS kokkos ARGS ${_restart_same}
   --expect "All restart file peratom fix info was re-assigned" --expect "pair polyhedron/volume/kk, perpetual"
   -- ${KK_ARGS1} newton off -in ${DECKS}/pair_restart.in ${VARS} -var rname pair_restart_kk)
 
+# a restart file between the variants, both ways, with the contact history: the CPU styles write it
+# and the /kk styles continue, and the reverse (pair_restart_cross.in; the STATE after 100 steps agrees
+# bitwise on OpenMP; with the orientation conversion left out it differs by 7.6e-3)
+string(REPLACE ";" " " _kkd "${KK_DECK_ARGS}")
+kokkos_compare_test(lammps.kokkos_pair_restart_cpu_to_kk ARGS --out ${TMP}/xrestart_c2k
+  --kk "${_kkd} -var part read" --tag STATE --rtol 1e-10
+  --expect-kk "All restart file peratom fix info was re-assigned" --expect-kk "pair polyhedron/volume/kk, perpetual"
+  -- -in ${DECKS}/pair_restart_cross.in ${VARS} -var rname xrestart_c2k)
+kokkos_compare_test(lammps.kokkos_pair_restart_kk_to_cpu ARGS --out ${TMP}/xrestart_k2c
+  --ref "${_kkd}" --kk "${_kkd} -var part read -var cpu_pair 1" --tag STATE --rtol 1e-10
+  --expect-kk "All restart file peratom fix info was re-assigned" --expect-kk "pair polyhedron/volume, perpetual"
+  -- -in ${DECKS}/pair_restart_cross.in ${VARS} -var rname xrestart_k2c)
+
 # (fix heat/polyhedron/kk on the /kk pair's device contact records: heat.cmake's kokkos.heat.* tests)
 
 foreach(w "wall_rest|^REST_OK$" "wall_drop|^RESTITUTION_OK$" "wall_slide|^SLIDE_OK$" "wall_edge|^EDGE45_OK$"
