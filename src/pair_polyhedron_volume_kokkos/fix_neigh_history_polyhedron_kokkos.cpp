@@ -15,6 +15,22 @@
 
 using namespace LAMMPS_NS;
 
+namespace LAMMPS_NS {
+// the list, its history entries and the per-atom partner records, as both kernels below see them
+template <class DeviceType> struct NeighHistoryPartnerViews {
+  typename ArrayTypes<DeviceType>::t_int_2d touch;
+  typename ArrayTypes<DeviceType>::t_float_2d value;
+  typename ArrayTypes<DeviceType>::t_neighbors_2d neighbors;
+  typename ArrayTypes<DeviceType>::t_int_1d ilist, numneigh;
+  typename ArrayTypes<DeviceType>::t_tagint_1d tag;
+  typename ArrayTypes<DeviceType>::t_int_1d npartner;
+  typename ArrayTypes<DeviceType>::t_tagint_2d partner;
+  typename ArrayTypes<DeviceType>::t_float_2d valuepartner;
+  int dnum;
+};
+
+}    // namespace LAMMPS_NS
+
 namespace {
 template <class DeviceType> using AT = ArrayTypes<DeviceType>;
 
@@ -54,64 +70,48 @@ template <class DeviceType> struct MaxCount {
 
 // touching list entries -> per-atom partner records (both atoms when the partner is local); the
 // arrays are wide enough (counted first), so no resize flag is needed
-template <class DeviceType> struct FillPartners {
+template <class DeviceType> struct FillPartners : NeighHistoryPartnerViews<DeviceType> {
   typedef DeviceType device_type;
-  typename AT<DeviceType>::t_int_2d touch;
-  typename AT<DeviceType>::t_float_2d value;
-  typename AT<DeviceType>::t_neighbors_2d neighbors;
-  typename AT<DeviceType>::t_int_1d ilist, numneigh;
-  typename AT<DeviceType>::t_tagint_1d tag;
-  typename AT<DeviceType>::t_int_1d npartner;
-  typename AT<DeviceType>::t_tagint_2d partner;
-  typename AT<DeviceType>::t_float_2d valuepartner;
-  int nlocal, dnum;
+  int nlocal;
   KOKKOS_INLINE_FUNCTION void put(const int a, const tagint other, const int i, const int jj) const
   {
-    const int m = Kokkos::atomic_fetch_add(&npartner(a), 1);
-    partner(a, m) = other;
-    for (int k = 0; k < dnum; k++) valuepartner(a, dnum * m + k) = value(i, dnum * jj + k);
+    const int m = Kokkos::atomic_fetch_add(&this->npartner(a), 1);
+    this->partner(a, m) = other;
+    for (int k = 0; k < this->dnum; k++) this->valuepartner(a, this->dnum * m + k) = this->value(i, this->dnum * jj + k);
   }
   KOKKOS_INLINE_FUNCTION void operator()(const int ii) const
   {
-    const int i = ilist[ii];
-    for (int jj = 0; jj < numneigh[i]; jj++)
-      if (touch(i, jj)) {
-        const int j = neighbors(i, jj) & NEIGHMASK;
-        put(i, tag(j), i, jj);
-        if (j < nlocal) put(j, tag(i), i, jj);
+    const int i = this->ilist[ii];
+    for (int jj = 0; jj < this->numneigh[i]; jj++)
+      if (this->touch(i, jj)) {
+        const int j = this->neighbors(i, jj) & NEIGHMASK;
+        put(i, this->tag(j), i, jj);
+        if (j < nlocal) put(j, this->tag(i), i, jj);
       }
   }
 };
 
 // new list -> its history: an entry flagged as present in the previous list (the history bits of
 // the size/history neighbour build) takes its partner's record, every other entry starts at zero
-template <class DeviceType> struct RestoreFromPartners {
+template <class DeviceType> struct RestoreFromPartners : NeighHistoryPartnerViews<DeviceType> {
   typedef DeviceType device_type;
-  typename AT<DeviceType>::t_int_2d touch;
-  typename AT<DeviceType>::t_float_2d value;
-  typename AT<DeviceType>::t_neighbors_2d neighbors;
-  typename AT<DeviceType>::t_int_1d ilist, numneigh;
-  typename AT<DeviceType>::t_tagint_1d tag;
-  typename AT<DeviceType>::t_int_1d npartner;
-  typename AT<DeviceType>::t_tagint_2d partner;
-  typename AT<DeviceType>::t_float_2d valuepartner;
-  int dnum;
   KOKKOS_INLINE_FUNCTION void operator()(const int ii) const
   {
-    const int i = ilist[ii];
-    const int np = npartner(i);
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      int j = neighbors(i, jj);
+    const int i = this->ilist[ii], dnum = this->dnum;
+    const int np = this->npartner(i);
+    for (int jj = 0; jj < this->numneigh[i]; jj++) {
+      int j = this->neighbors(i, jj);
       const int rflag = j >> SBBITS & 3;
       j &= NEIGHMASK;
       int m = np;
       if (rflag) {
-        const tagint jtag = tag(j);
+        const tagint jtag = this->tag(j);
         for (m = 0; m < np; m++)
-          if (partner(i, m) == jtag) break;
+          if (this->partner(i, m) == jtag) break;
       }
-      touch(i, jj) = m < np;
-      for (int k = 0; k < dnum; k++) value(i, dnum * jj + k) = m < np ? valuepartner(i, dnum * m + k) : 0.0;
+      this->touch(i, jj) = m < np;
+      for (int k = 0; k < dnum; k++)
+        this->value(i, dnum * jj + k) = m < np ? this->valuepartner(i, dnum * m + k) : 0.0;
     }
   }
 };
@@ -168,6 +168,21 @@ void FixNeighHistoryPolyhedronKokkos<DeviceType>::modify_partners()
   k_valuepartner.template modify<Space>();
 }
 
+template <class DeviceType> void FixNeighHistoryPolyhedronKokkos<DeviceType>::partner_views(NeighHistoryPartnerViews<DeviceType> &v)
+{
+  auto *k_list = static_cast<NeighListKokkos<DeviceType> *>(pair->list);
+  v.touch = k_firstflag.template view<DeviceType>();
+  v.value = k_firstvalue.template view<DeviceType>();
+  v.neighbors = k_list->d_neighbors;
+  v.ilist = k_list->d_ilist;
+  v.numneigh = k_list->d_numneigh;
+  v.tag = atomKK->k_tag.template view<DeviceType>();
+  v.npartner = k_npartner.template view<DeviceType>();
+  v.partner = k_partner.template view<DeviceType>();
+  v.valuepartner = k_valuepartner.template view<DeviceType>();
+  v.dnum = dnum;
+}
+
 template <class DeviceType> void FixNeighHistoryPolyhedronKokkos<DeviceType>::init()
 {
   if (atom->tag_enable == 0) error->all(FLERR, "Neighbor history requires atoms have IDs");
@@ -213,17 +228,8 @@ template <class DeviceType> void FixNeighHistoryPolyhedronKokkos<DeviceType>::pr
 
   sync_partners<DeviceType>();
   FillPartners<DeviceType> f;
-  f.touch = c.touch;
-  f.value = k_firstvalue.template view<DeviceType>();
-  f.neighbors = c.neighbors;
-  f.ilist = c.ilist;
-  f.numneigh = c.numneigh;
-  f.tag = atomKK->k_tag.template view<DeviceType>();
-  f.npartner = k_npartner.template view<DeviceType>();
-  f.partner = k_partner.template view<DeviceType>();
-  f.valuepartner = k_valuepartner.template view<DeviceType>();
+  partner_views(f);
   f.nlocal = nl;
-  f.dnum = dnum;
   Kokkos::deep_copy(Kokkos::subview(f.npartner, std::make_pair(0, nl)), 0);
   atomKK->sync(ExecutionSpaceFromDevice<DeviceType>::space, TAG_MASK);
   Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType>(0, inum), f);
@@ -254,16 +260,7 @@ template <class DeviceType> void FixNeighHistoryPolyhedronKokkos<DeviceType>::po
   atomKK->sync(ExecutionSpaceFromDevice<DeviceType>::space, TAG_MASK);
 
   RestoreFromPartners<DeviceType> r;
-  r.touch = k_firstflag.template view<DeviceType>();
-  r.value = k_firstvalue.template view<DeviceType>();
-  r.neighbors = k_list->d_neighbors;
-  r.ilist = k_list->d_ilist;
-  r.numneigh = k_list->d_numneigh;
-  r.tag = atomKK->k_tag.template view<DeviceType>();
-  r.npartner = k_npartner.template view<DeviceType>();
-  r.partner = k_partner.template view<DeviceType>();
-  r.valuepartner = k_valuepartner.template view<DeviceType>();
-  r.dnum = dnum;
+  partner_views(r);
   Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType>(0, inum), r);
   k_firstflag.template modify<DeviceType>();
   k_firstvalue.template modify<DeviceType>();

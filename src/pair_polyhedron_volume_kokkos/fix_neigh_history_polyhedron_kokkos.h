@@ -36,6 +36,8 @@ FixStyle(NEIGH_HISTORY_PV/KK/HOST,FixNeighHistoryPolyhedronKokkos<LMPHostType>);
 
 namespace LAMMPS_NS {
 
+template <class DeviceType> struct NeighHistoryPartnerViews;
+
 template <class DeviceType> class FixNeighHistoryPolyhedronKokkos : public FixNeighHistory {
  public:
   FixNeighHistoryPolyhedronKokkos(class LAMMPS *, int, char **);
@@ -67,6 +69,7 @@ template <class DeviceType> class FixNeighHistoryPolyhedronKokkos : public FixNe
   template <class Space> void modify_partners();
   void ensure_maxpartner(int need);
   void owner_orientation(tagint owner, tagint other, double *v);
+  void partner_views(NeighHistoryPartnerViews<DeviceType> &v);    // the kernels' views
 };
 
 }    // namespace LAMMPS_NS
