@@ -14,7 +14,28 @@ export POLYHEDRON_PACK="${POLYHEDRON_PACK:-$REPO/.carry/polyhedron-deps.tar.xz}"
   cmake --version | head -1; nproc; } 2>&1 | tee "$LOGS/machine.txt"
 
 t0=$(date +%s)
-bash "$REPO/scripts/bootstrap.sh" --cuda --no-apt --jobs "$JOBS" 2>&1 | tee "$LOGS/bootstrap.txt"
+# A CUDA dependency build made ahead on a machine without a GPU (scripts/pack_cuda_deps.sh: same
+# sources, patches and nvcc; paths under /tmp/polyhedron-cache as here) skips the ~5 min build.
+PREBUILT="${POLYHEDRON_PREBUILT:-$REPO/.carry/polyhedron-deps-cuda-built.tar.xz}"
+want="$(cat "$REPO/scripts/deps.lock" "$REPO"/patches/*.patch | sha256sum | cut -d' ' -f1)"
+if [[ -f "$PREBUILT" ]]; then
+  mkdir -p "$POLYHEDRON_CACHE" "$REPO/build"
+  top="$(tar -tJf "$PREBUILT" | head -1 | cut -d/ -f1)"
+  tar -xJf "$PREBUILT" -C "$POLYHEDRON_CACHE"
+  if [[ "$(cat "$POLYHEDRON_CACHE/$top/PREBUILT_INPUTS" 2>/dev/null)" != "$want" ]]; then
+    echo "gpu: $PREBUILT was built from other sources or patches: building instead" | tee "$LOGS/prebuilt-stale.txt"
+    rm -rf "${POLYHEDRON_CACHE:?}/$top"
+    PREBUILT=""
+  fi
+fi
+if [[ -n "$PREBUILT" && -f "$PREBUILT" ]]; then
+  ln -sfn "$POLYHEDRON_CACHE/$top" "$REPO/build/deps"
+  LD_LIBRARY_PATH="$REPO/build/deps/install/lib" "$REPO/build/deps/install/bin/lmp" -h > "$LOGS/bootstrap.txt" 2>&1 \
+    || { tail -20 "$LOGS/bootstrap.txt"; exit 1; }
+  echo "gpu: prebuilt CUDA dependencies $PREBUILT -> $POLYHEDRON_CACHE/$top" | tee -a "$LOGS/bootstrap.txt"
+else
+  bash "$REPO/scripts/bootstrap.sh" --cuda --no-apt --jobs "$JOBS" 2>&1 | tee "$LOGS/bootstrap.txt"
+fi
 t1=$(date +%s)
 DEPS="$REPO/build/deps"
 # Stock KOKKOS example first (needs only LAMMPS): LJ melt on the GPU, and the same on the host.
