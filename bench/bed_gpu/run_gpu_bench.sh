@@ -4,7 +4,7 @@
 # scripts/gpu_build_and_test.sh built everything. Logs and a summary line per case go to $OUT.
 #   bench/bed_gpu/run_gpu_bench.sh [SHAPE NX NZ SETTLE MEASURE]...   (default: cube 30 40 20000 2000)
 # SHAPE spheres: the gran/hooke/history/kk baseline of in.spheres_kk in the cube bed's box (NX*NX*NZ
-# mobile spheres on a frozen layer of NX*NX).
+# mobile spheres on a frozen floor of touching spheres).
 set -uo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 LOGS="${OUT:-$REPO/build/gpu-logs}"; mkdir -p "$LOGS"

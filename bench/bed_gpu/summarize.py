@@ -86,15 +86,13 @@ def main():
             rows += parse(os.path.dirname(summ), card)
     if not rows:
         sys.exit("summarize: no measure lines found")
-    # one row per (shape, atoms): the first call that measured it (later repeats are listed in notes)
-    seen, uniq = {}, []
+    # one row per (shape, atoms): the first call (in folder order) that measured it
+    seen, uniq = set(), []
     for r in rows:
         k = (r["shape"], r["atoms"])
-        if k in seen:
-            seen[k].setdefault("repeats", []).append(statistics.mean(r["rates"]))
-            continue
-        seen[k] = r
-        uniq.append(r)
+        if k not in seen:
+            seen.add(k)
+            uniq.append(r)
     spheres = [r for r in uniq if r["shape"] == "spheres"]
     for r in uniq:
         r["mean"] = statistics.mean(r["rates"])

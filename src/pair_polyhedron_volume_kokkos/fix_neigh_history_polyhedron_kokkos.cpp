@@ -35,20 +35,17 @@ namespace {
 template <class DeviceType> using AT = ArrayTypes<DeviceType>;
 
 // partners of each local atom: the touching entries of its own list and of other lists naming it
-template <class DeviceType> struct CountPartners {
+template <class DeviceType> struct CountPartners : NeighHistoryPartnerViews<DeviceType> {
   typedef DeviceType device_type;
-  typename AT<DeviceType>::t_int_2d touch;
-  typename AT<DeviceType>::t_neighbors_2d neighbors;
-  typename AT<DeviceType>::t_int_1d ilist, numneigh;
   Kokkos::View<int *, DeviceType> count;
   int nlocal;
   KOKKOS_INLINE_FUNCTION void operator()(const int ii) const
   {
-    const int i = ilist[ii];
-    for (int jj = 0; jj < numneigh[i]; jj++)
-      if (touch(i, jj)) {
+    const int i = this->ilist[ii];
+    for (int jj = 0; jj < this->numneigh[i]; jj++)
+      if (this->touch(i, jj)) {
         Kokkos::atomic_increment(&count(i));
-        const int j = neighbors(i, jj) & NEIGHMASK;
+        const int j = this->neighbors(i, jj) & NEIGHMASK;
         if (j < nlocal) Kokkos::atomic_increment(&count(j));
       }
   }
@@ -212,16 +209,17 @@ template <class DeviceType> void FixNeighHistoryPolyhedronKokkos<DeviceType>::pr
   k_firstflag.template sync<DeviceType>();
   k_firstvalue.template sync<DeviceType>();
 
+  // partner counts per local atom (a buffer kept between re-neighbourings, grown with nlocal)
+  if ((int) d_count.extent(0) < nl) d_count = Kokkos::View<int *, DeviceType>("neigh_history_pv:count", atom->nmax);
+  const auto count = Kokkos::subview(d_count, std::make_pair(0, nl));
+  Kokkos::deep_copy(count, 0);
   CountPartners<DeviceType> c;
-  c.touch = k_firstflag.template view<DeviceType>();
-  c.neighbors = k_list->d_neighbors;
-  c.ilist = k_list->d_ilist;
-  c.numneigh = k_list->d_numneigh;
+  partner_views(c);
+  c.count = d_count;
   c.nlocal = nl;
-  c.count = Kokkos::View<int *, DeviceType>("neigh_history_pv:count", nl);
   Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType>(0, inum), c);
   MaxCount<DeviceType> mc;
-  mc.count = c.count;
+  mc.count = d_count;
   int need = 0;
   Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, nl), mc, need);
   ensure_maxpartner(need);
@@ -344,8 +342,8 @@ template <class DeviceType> void FixNeighHistoryPolyhedronKokkos<DeviceType>::ow
   if (owner < other) return;
   Pair *p = pair ? pair : force->pair;    // unpack_restart runs while the pair creates this fix
   if (!p) error->one(FLERR, "fix NEIGH_HISTORY_PV/KK: restart data without a pair style");
-  std::vector<double> tmp(v, v + dnum);
-  p->transfer_history(tmp.data(), v);
+  restart_scratch.assign(v, v + dnum);
+  p->transfer_history(restart_scratch.data(), v);
 }
 
 template <class DeviceType> int FixNeighHistoryPolyhedronKokkos<DeviceType>::pack_restart(int i, double *buf)

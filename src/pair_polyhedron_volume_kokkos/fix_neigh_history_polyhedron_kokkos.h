@@ -34,6 +34,8 @@ FixStyle(NEIGH_HISTORY_PV/KK/HOST,FixNeighHistoryPolyhedronKokkos<LMPHostType>);
 #include "fix_neigh_history.h"
 #include "kokkos_type.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 template <class DeviceType> struct NeighHistoryPartnerViews;
@@ -65,6 +67,8 @@ template <class DeviceType> class FixNeighHistoryPolyhedronKokkos : public FixNe
   typename ArrayTypes<DeviceType>::tdual_int_1d k_npartner;
   typename ArrayTypes<DeviceType>::tdual_tagint_2d k_partner;
   typename ArrayTypes<DeviceType>::tdual_float_2d k_valuepartner;
+  Kokkos::View<int *, DeviceType> d_count;    // pre_exchange: partners per local atom
+  std::vector<double> restart_scratch;        // owner_orientation: one record
   template <class Space> void sync_partners();
   template <class Space> void modify_partners();
   void ensure_maxpartner(int need);
