@@ -3,6 +3,8 @@
 # the /kk styles on one GPU (-k on g 1 -sf kk -pk kokkos neigh half newton off), after
 # scripts/gpu_build_and_test.sh built everything. Logs and a summary line per case go to $OUT.
 #   bench/bed_gpu/run_gpu_bench.sh [SHAPE NX NZ SETTLE MEASURE]...   (default: cube 30 40 20000 2000)
+# Environment: KEEP=1 / RESUME=1 (below), LB=1 (register-capped kernel), NCU=1 (Nsight Compute),
+# SCREEN_AB=1 (with and without the pair style's screening pass).
 # SHAPE spheres: the gran/hooke/history/kk baseline of in.spheres_kk in the cube bed's box (NX*NX*NZ
 # mobile spheres on a frozen floor of touching spheres).
 set -uo pipefail
@@ -51,6 +53,20 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
   done
   grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-$shape-$nx-$nz-measure3.txt" | sed "s/^/measure $shape: /"
   grep -h -E "^BED_STATE" "$LOGS/bed-$shape-$nx-$nz-measure3.txt" | sed "s/^/measure $shape: /"
+  # SCREEN_AB=1: the same bed without the pair style's screening pass (POLYHEDRON_KK_SCREEN=0), 3 runs
+  # alternating with 3 more runs with it, for a paired comparison on the same warm card
+  if [[ ${SCREEN_AB:-0} == 1 ]]; then
+    for rep in 1 2 3; do
+      for sw in 0 1; do
+        POLYHEDRON_KK_SCREEN=$sw "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
+          -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/bed-$shape-$nx-$nz-screen$sw-$rep.txt" 2>&1
+        grep -E "^Loop time" "$LOGS/bed-$shape-$nx-$nz-screen$sw-$rep.txt" | awk -v s="$shape" -v w="$sw" \
+          '{printf "measure %s screen %s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, w ? "on" : "off", $12, $9, $4, $12*$9/$4}'
+      done
+    done
+    grep -E "^Pair " "$LOGS/bed-$shape-$nx-$nz-screen0-3.txt" | sed "s/^/measure $shape screen off: /"
+    grep -E "^Pair " "$LOGS/bed-$shape-$nx-$nz-screen1-3.txt" | sed "s/^/measure $shape screen on: /"
+  fi
   # LB=1: the register-capped convex kernel (POLYHEDRON_KK_LAUNCH_BOUNDS=1, docs/dev/kokkos.md), same bed
   if [[ ${LB:-0} == 1 ]]; then
     POLYHEDRON_KK_LAUNCH_BOUNDS=1 "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \

@@ -28,7 +28,6 @@ using namespace LAMMPS_NS;
 
 namespace {
 constexpr int H = pcore::kLawHistory;
-constexpr int kC = pcore::kSeparationCacheDoubles;
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -66,7 +65,31 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::candidates(c
 }
 
 /* ----------------------------------------------------------------------
-   kernel 2 (one thread per candidate pair): what the CPU style's inner loop does for one neighbour,
+   kernel 2 (parallel_for over the candidates): the screen. A pair shown apart ends as the pair
+   kernel would end it (touch = 0, the law's history zeroed, the caches as the core leaves them); the
+   others are marked, and a scan (compact) gathers them into clip[] in candidate order.
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+template <int MAXPC>
+KOKKOS_INLINE_FUNCTION int PairPolyhedronVolumeKernel<DeviceType>::screen(const int c) const
+{
+  if (P * P > MAXPC) return 1;
+  const PairSlot ps = slot_of(c);
+  pcore::SeparationCache sc[MAXPC];
+  load_caches(ps, sc);
+  if (!pcore::pieces_separated_cached<MAXPC>(shape_of(ps.a), pose_of(ps.a), shape_of(ps.b), pose_of(ps.b), sc, P))
+    return 1;
+  touch(ps.i, ps.jj) = 0;
+  if (update_history) {
+    store_caches(ps, sc);
+    for (int k = 0; k < P * P * H; k++) hist(ps.i, ps.base + k) = 0.0;
+  }
+  return 0;
+}
+
+/* ----------------------------------------------------------------------
+   kernel 3 (one thread per candidate pair): what the CPU style's inner loop does for one neighbour,
    history in body-A orientation (see the header), f/torque by atomic adds.
 ------------------------------------------------------------------------- */
 
@@ -74,33 +97,17 @@ template <class DeviceType>
 template <int MAXPC>
 KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const int c, EV_FLOAT &ev) const
 {
-  const int i = cand(c, 0), jj = cand(c, 1);
-  const int j = neighbors(i, jj) & NEIGHMASK;
+  const PairSlot ps = slot_of(c);
+  const int i = ps.i, jj = ps.jj, j = ps.j, a = ps.a, b = ps.b, base = ps.base;
+  const bool swap = ps.swap;
   if (record) rec(c, 2) = 0.0;    // V = 0 marks "no contact" for the host copy
 
-  const bool swap = tag[j] < tag[i];
-  const int a = swap ? j : i, b = swap ? i : j;
-  const pcore::Shape &sa = shape(type_shape(type[a]));
-  const pcore::Shape &sb = shape(type_shape(type[b]));
-  const pcore::Pose pa{pcore::Vec3{x(a, 0), x(a, 1), x(a, 2)},
-                       pcore::Quat{quat(a, 0), quat(a, 1), quat(a, 2), quat(a, 3)}};
-  const pcore::Pose pb{pcore::Vec3{x(b, 0), x(b, 1), x(b, 2)},
-                       pcore::Quat{quat(b, 0), quat(b, 1), quat(b, 2), quat(b, 3)}};
-  // separation caches of the piece pairs (after the law part of the slot; A, B orientation)
-  const int base = dnum * jj, cbase = base + P * P * H;
+  const pcore::Pose pa = pose_of(a), pb = pose_of(b);
   pcore::PieceContact pc[MAXPC];
   pcore::SeparationCache sc[MAXPC];
-  double cd[kC];
-  for (int s = 0; s < P * P; s++) {
-    for (int q = 0; q < kC; q++) cd[q] = hist(i, cbase + kC * s + q);
-    sc[s] = pcore::separation_cache_load(cd);
-  }
-  const int npc = pcore::overlap_pieces_cached(sa, pa, sb, pb, pc, MAXPC, sc, P);
-  if (update_history)
-    for (int s = 0; s < P * P; s++) {
-      pcore::separation_cache_store(sc[s], cd);
-      for (int q = 0; q < kC; q++) hist(i, cbase + kC * s + q) = cd[q];
-    }
+  load_caches(ps, sc);
+  const int npc = pcore::overlap_pieces_cached(shape_of(a), pa, shape_of(b), pb, pc, MAXPC, sc, P);
+  if (update_history) store_caches(ps, sc);
   if (npc == 0) {
     touch(i, jj) = 0;
     if (update_history)    // the law's history only: the caches stay
@@ -224,6 +231,9 @@ PairPolyhedronVolumeKokkos<DeviceType>::PairPolyhedronVolumeKokkos(LAMMPS *lmp) 
   // most 128 registers and twice the resident warps of the 255-register default, at the price of spills
   const char *lb = getenv("POLYHEDRON_KK_LAUNCH_BOUNDS");
   launch_bounded = lb && lb[0] == '1';
+  // A/B switch of the screening pass (bench/bed_gpu): results are the same either way
+  const char *sw = getenv("POLYHEDRON_KK_SCREEN");
+  screen_on = !(sw && sw[0] == '0');
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
   execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
@@ -410,14 +420,39 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
     Kokkos::parallel_scan(Kokkos::RangePolicy<DeviceType>(0, inum), scan, ncand);
   }
   k.cand = d_cand;
+
+  // kernel 2: the screen; kernel 3 then runs over what it passes on
+  typedef PairPolyhedronVolumeKernel<DeviceType> K;
+  if (screen_on && ncand > 0) {
+    if ((int) d_clip.extent(0) < ncand) {
+      d_clip = Kokkos::View<int *[2], DeviceType>("polyhedron/volume/kk:clip", d_cand.extent(0));
+      d_keep = Kokkos::View<int *, DeviceType>("polyhedron/volume/kk:keep", d_cand.extent(0));
+    }
+    k.clip = d_clip;
+    k.keep = d_keep;
+    if (npiece_max == 1) {
+      PairPolyhedronVolumeScreen<DeviceType, 1> scr;
+      scr.k = k;
+      Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType>(0, ncand), scr);
+    } else {
+      PairPolyhedronVolumeScreen<DeviceType, pcore::kMaxPieces * pcore::kMaxPieces> scr;
+      scr.k = k;
+      Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType>(0, ncand), scr);
+    }
+    int nclip = 0;
+    PairPolyhedronVolumeCompact<DeviceType> cmp;
+    cmp.k = k;
+    Kokkos::parallel_scan(Kokkos::RangePolicy<DeviceType>(0, ncand), cmp, nclip);
+    k.cand = d_clip;
+    ncand = nclip;
+  }
   if (want_records && (int) d_rec.extent(0) < ncand)
     d_rec = Kokkos::View<double **, Kokkos::LayoutRight, DeviceType>("polyhedron/volume/kk:rec",
                                                                      ncand + ncand / 4 + 16, kPPVRecord);
   k.rec = d_rec;
 
-  // kernel 2: the pairs
+  // kernel 3: the pairs
   EV_FLOAT ev;
-  typedef PairPolyhedronVolumeKernel<DeviceType> K;
   if (ncand > 0 && npiece_max == 1 && launch_bounded)
     Kokkos::parallel_reduce(
         Kokkos::RangePolicy<DeviceType, typename K::TagConvex, Kokkos::LaunchBounds<128, 4>>(0, ncand), k, ev);
@@ -547,7 +582,7 @@ double PairPolyhedronVolumeKokkos<DeviceType>::single(int i, int j, int itype, i
 template <class DeviceType> double PairPolyhedronVolumeKokkos<DeviceType>::memory_usage()
 {
   double bytes = PairPolyhedronVolume::memory_usage();
-  bytes += (double) d_cand.extent(0) * 2 * sizeof(int);
+  bytes += (double) (d_cand.extent(0) + d_clip.extent(0)) * 2 * sizeof(int) + (double) d_keep.extent(0) * sizeof(int);
   bytes += (double) d_rec.extent(0) * kPPVRecord * sizeof(double);
   return bytes;
 }

@@ -21,9 +21,13 @@
 
    Kernels (compute()): (1) a scan over the local atoms: bounding-sphere test of every neighbour
    (what the CPU style does first), zero the history of the rejected ones, compact the candidates
-   (i, jj) in (ilist, neighbour) order; (2) one thread per candidate pair: the core's overlap_pieces
-   (its own bounding-sphere and support-plane rejection, then the clip), the law, history, f/torque
-   by atomic adds on both atoms, energy/virial as a reduction. */
+   (i, jj) in (ilist, neighbour) order; (2) a scan over the candidates, the screen: pairs that their
+   separation caches or the core's cheap tests show apart (pcore::pieces_separated_cached) are
+   finished there, the others compacted; (3) one thread per remaining pair: the core's
+   overlap_pieces_cached (the clip), the law, history, f/torque by atomic adds on both atoms,
+   energy/virial as a reduction. The screen changes no result (the pair kernel would reach the same
+   answer and caches): it keeps the pairs that need the clip together, so that fewer threads of a
+   warp idle while others clip. */
 #ifdef PAIR_CLASS
 // clang-format off
 PairStyle(polyhedron/volume/kk,PairPolyhedronVolumeKokkos<LMPDeviceType>);
@@ -68,6 +72,8 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   typename AT::t_int_2d touch;
   typename AT::t_float_2d hist;
   Kokkos::View<int *[2], DeviceType> cand;                  // (i, jj) of the candidate pairs
+  Kokkos::View<int *[2], DeviceType> clip;                  // the candidates the screen passes on
+  Kokkos::View<int *, DeviceType> keep;                     // [cand]: 1 = passed on by the screen
   Kokkos::View<const pcore::Shape *, DeviceType> shape;    // the atom style's table
   Kokkos::View<const int *, DeviceType> type_shape;
   Kokkos::View<const pcore::LawParams **, DeviceType> law;  // [itype][jtype]
@@ -83,6 +89,19 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
 
   // scan over ilist: bounding-sphere candidates, compacted; rejected neighbours lose their history
   KOKKOS_INLINE_FUNCTION void candidates(const int ii, int &offset, const bool final) const;
+  // screen of candidate c (pcore::pieces_separated_cached): a pair that its separation caches or the
+  // kernel's cheap tests show apart is finished here (as the pair kernel would); returns 1 for the
+  // others, which compact() then gathers into clip[] for the pair kernel
+  template <int MAXPC> KOKKOS_INLINE_FUNCTION int screen(const int c) const;
+  KOKKOS_INLINE_FUNCTION void compact(const int c, int &offset, const bool final) const
+  {
+    if (!keep(c)) return;
+    if (final) {
+      clip(offset, 0) = cand(c, 0);
+      clip(offset, 1) = cand(c, 1);
+    }
+    offset++;
+  }
   // one candidate pair; MAXPC = room for piece-pair contacts (1 when every shape is convex: the
   // kernel's local-memory stack shrinks by the 63 unused PieceContact entries, ~9.6 KB per thread)
   template <int MAXPC> KOKKOS_INLINE_FUNCTION void pair(const int c, EV_FLOAT &ev) const;
@@ -92,6 +111,50 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   KOKKOS_INLINE_FUNCTION void operator()(TagPieces, const int c, EV_FLOAT &ev) const
   {
     pair<pcore::kMaxPieces * pcore::kMaxPieces>(c, ev);
+  }
+
+  // candidate c: list atom i, its neighbour slot jj and atom j; bodies a (lower tag) and b; the
+  // history slot's start (base) and its separation caches' (cbase: after the law part, A, B orientation)
+  struct PairSlot {
+    int i, jj, j, a, b, base, cbase;
+    bool swap;
+  };
+  KOKKOS_INLINE_FUNCTION PairSlot slot_of(const int c) const
+  {
+    PairSlot s;
+    s.i = cand(c, 0);
+    s.jj = cand(c, 1);
+    s.j = neighbors(s.i, s.jj) & NEIGHMASK;
+    s.swap = tag[s.j] < tag[s.i];
+    s.a = s.swap ? s.j : s.i;
+    s.b = s.swap ? s.i : s.j;
+    s.base = dnum * s.jj;
+    s.cbase = s.base + P * P * pcore::kLawHistory;
+    return s;
+  }
+  KOKKOS_INLINE_FUNCTION const pcore::Shape &shape_of(const int a) const { return shape(type_shape(type[a])); }
+  KOKKOS_INLINE_FUNCTION pcore::Pose pose_of(const int a) const
+  {
+    return pcore::Pose{pcore::Vec3{x(a, 0), x(a, 1), x(a, 2)},
+                       pcore::Quat{quat(a, 0), quat(a, 1), quat(a, 2), quat(a, 3)}};
+  }
+  KOKKOS_INLINE_FUNCTION void load_caches(const PairSlot &s, pcore::SeparationCache *sc) const
+  {
+    double cd[pcore::kSeparationCacheDoubles];
+    for (int p = 0; p < P * P; p++) {
+      for (int q = 0; q < pcore::kSeparationCacheDoubles; q++)
+        cd[q] = hist(s.i, s.cbase + pcore::kSeparationCacheDoubles * p + q);
+      sc[p] = pcore::separation_cache_load(cd);
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void store_caches(const PairSlot &s, const pcore::SeparationCache *sc) const
+  {
+    double cd[pcore::kSeparationCacheDoubles];
+    for (int p = 0; p < P * P; p++) {
+      pcore::separation_cache_store(sc[p], cd);
+      for (int q = 0; q < pcore::kSeparationCacheDoubles; q++)
+        hist(s.i, s.cbase + pcore::kSeparationCacheDoubles * p + q) = cd[q];
+    }
   }
 
   KOKKOS_INLINE_FUNCTION void zero_history(int i, int jj) const
@@ -108,6 +171,22 @@ template <class DeviceType> struct PairPolyhedronVolumeScan {
   KOKKOS_INLINE_FUNCTION void operator()(const int ii, int &offset, const bool final) const
   {
     k.candidates(ii, offset, final);
+  }
+};
+
+// the screen (parallel_for over the candidates; a scan would run it twice) and its compaction
+template <class DeviceType, int MAXPC> struct PairPolyhedronVolumeScreen {
+  typedef DeviceType device_type;
+  PairPolyhedronVolumeKernel<DeviceType> k;
+  KOKKOS_INLINE_FUNCTION void operator()(const int c) const { k.keep(c) = k.template screen<MAXPC>(c); }
+};
+template <class DeviceType> struct PairPolyhedronVolumeCompact {
+  typedef DeviceType device_type;
+  typedef int value_type;
+  PairPolyhedronVolumeKernel<DeviceType> k;
+  KOKKOS_INLINE_FUNCTION void operator()(const int c, int &offset, const bool final) const
+  {
+    k.compact(c, offset, final);
   }
 };
 
@@ -138,11 +217,13 @@ template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhe
   int neighflag;
   int params_dirty;
   int launch_bounded;    // POLYHEDRON_KK_LAUNCH_BOUNDS=1: the register-capped convex kernel
+  int screen_on;         // the screening pass before the pair kernel (POLYHEDRON_KK_SCREEN=0: off)
 
   Kokkos::View<pcore::LawParams **, DeviceType> d_law;
   Kokkos::View<double **, DeviceType> d_aref;
   Kokkos::View<double *[3], DeviceType> d_inertia;
-  Kokkos::View<int *[2], DeviceType> d_cand;
+  Kokkos::View<int *[2], DeviceType> d_cand, d_clip;
+  Kokkos::View<int *, DeviceType> d_keep;
   Kokkos::View<double **, Kokkos::LayoutRight, DeviceType> d_rec;
   DAT::tdual_efloat_1d k_eatom;
   DAT::tdual_virial_array k_vatom;

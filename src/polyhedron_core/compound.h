@@ -68,6 +68,32 @@ PCORE_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& 
   return n;
 }
 
+// The cheap part of overlap_pieces_cached (bounding spheres; per piece pair the cache, then the
+// kernel's planes-against-spheres and support-plane tests): true when it shows that no piece pair
+// overlaps, with the caches then as overlap_pieces_cached leaves them (it would return 0). False
+// (caches untouched): overlap_pieces_cached must run. Spheres: false unless the spheres are apart.
+// The Kokkos pair style runs it as its own pass, so that the pair kernel gets only the pairs that need
+// the clip (fewer idle threads per warp). MAXP: room for the piece pairs' caches on the stack (1 for a
+// convex-only kernel); more piece pairs than that: false.
+template <int MAXP = kMaxPieces * kMaxPieces>
+PCORE_FN bool pieces_separated_cached(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb,
+                                      SeparationCache* cache, int stride) {
+  if (!supported_pair(A.kind, B.kind)) return true;
+  Mat3 r;
+  Vec3 x;
+  if (!detail::shape_pair_frame(A, pa, B, pb, r, x)) return true;
+  if (A.kind == SHAPE_SPHERE || A.npieces * B.npieces > MAXP) return false;
+  SeparationCache c[MAXP];
+  for (int k = 0; k < A.npieces; ++k)
+    for (int l = 0; l < B.npieces; ++l) {
+      c[k * B.npieces + l] = cache[k * stride + l];
+      if (!detail::separated_core_cached(A.piece[k], B.piece[l], r, x, c[k * B.npieces + l])) return false;
+    }
+  for (int k = 0; k < A.npieces; ++k)
+    for (int l = 0; l < B.npieces; ++l) cache[k * stride + l] = c[k * B.npieces + l];
+  return true;
+}
+
 PCORE_FN int overlap_pieces(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out,
                             int max_out) {
   return overlap_pieces_cached(A, pa, B, pb, out, max_out, nullptr, 0);

@@ -287,23 +287,25 @@ PCORE_FN bool plane_separates(const Convex& A, const Convex& B, const Mat3& r, c
   return !any_in;
 }
 
-// The kernel. kFull: everything of Contact; else only the volume (out.volume).
+// Steps 1-3 of the kernel (overlap_core), the cheap rejection:
 //  1. bounding spheres;
 //  2. every plane of each body against the other's bounding sphere: a plane with the other's sphere
 //     entirely outside separates; one with it entirely inside can cut nothing, and its face touches
 //     nothing, so only the planes meeting the other's sphere are candidates (both as clipping planes
 //     and as faces to clip);
-//  3. support-plane test of the most separating plane of each body (cheap exit for neighbours);
-//  4. coplanar pairs among candidates; classification tables of all vertices against the other body's
-//     candidate planes (a full support-plane test on the way); clipping of the faces that survive by
-//     the planes that cut them, most separating plane first; moments.
-template <bool kFull>
-PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, const Vec3& t, Contact& out,
-                           int* sep = nullptr) {
-  out = contact_zero();
+//  3. support-plane test of the most separating plane of A (cheap exit for neighbours; B's most
+//     separating plane is the first one classify tests in 4b).
+// True when V = 0 is shown; *sep then names the separating plane (0: the bounding spheres).
+// Else pf holds the candidate planes and the most separating plane of each body.
+struct Prefilter {
+  unsigned cand_a, cand_b;
+  int gbest, fbest;
+};
+PCORE_FN PCORE_KERNEL_INLINE bool prefilter_separates(const Convex& A, const Convex& B, const Mat3& r, const Vec3& t,
+                                                      Prefilter& pf, int* sep) {
   note_sep(sep, 0);
   const double ra = A.radius, rb = B.radius, rs = ra + rb;
-  if (dot(t, t) > rs * rs) return;
+  if (dot(t, t) > rs * rs) return true;
 
   // 2. planes against spheres. B's planes in B's frame against A's origin: tb = -R^T t.
   const Vec3 tb = -mat_mul_t(r, t);
@@ -312,7 +314,10 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   double sbest = -INFINITY, fscore = -INFINITY;
   for (int g = 0; g < B.nf; ++g) {
     const double s = plane_dist(B.n[g], B.d[g], tb);
-    if (s > ra) return note_sep(sep, g + 1);
+    if (s > ra) {
+      note_sep(sep, g + 1);
+      return true;
+    }
     if (s >= -ra) cand_b |= 1u << g;
     if (s > sbest) {
       sbest = s;
@@ -321,7 +326,10 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   }
   for (int f = 0; f < A.nf; ++f) {
     const double s = plane_dist(A.n[f], A.d[f], t);
-    if (s > rb) return note_sep(sep, -(f + 1));
+    if (s > rb) {
+      note_sep(sep, -(f + 1));
+      return true;
+    }
     if (s >= -rb) cand_a |= 1u << f;
     if (s > fscore) {
       fscore = s;
@@ -329,9 +337,32 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
     }
   }
 
-  // 3. support planes of the most separating plane of each body (early exit for neighbours).
-  // (B's most separating plane is the first one classify tests in 4b.)
-  if (plane_separates(A, B, r, t, -(fbest + 1))) return note_sep(sep, -(fbest + 1));
+  // 3. support plane of the most separating plane of A.
+  if (plane_separates(A, B, r, t, -(fbest + 1))) {
+    note_sep(sep, -(fbest + 1));
+    return true;
+  }
+  pf.cand_a = cand_a;
+  pf.cand_b = cand_b;
+  pf.gbest = gbest;
+  pf.fbest = fbest;
+  return false;
+}
+
+// The kernel. kFull: everything of Contact; else only the volume (out.volume).
+//  1-3. prefilter_separates (bounding spheres, planes against spheres, a support plane);
+//  4. coplanar pairs among candidates; classification tables of all vertices against the other body's
+//     candidate planes (a full support-plane test on the way); clipping of the faces that survive by
+//     the planes that cut them, most separating plane first; moments.
+template <bool kFull>
+PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, const Vec3& t, Contact& out,
+                           int* sep = nullptr) {
+  out = contact_zero();
+  Prefilter pf;
+  if (prefilter_separates(A, B, r, t, pf, sep)) return;
+  const double rs = A.radius + B.radius;
+  const unsigned cand_a = pf.cand_a, cand_b = pf.cand_b;
+  const int gbest = pf.gbest, fbest = pf.fbest;
   PairFrame P;
 
   // 4a. B's candidate planes in A's frame: computed by classify (4b), plane by plane.
@@ -642,26 +673,43 @@ PCORE_FN Vec3 find_edge_axis(const Convex& A, const Convex& B, const Mat3& r, co
 }  // namespace detail
 
 namespace detail {
+// What separated the pair last time (plane or edge x edge axis of the cache), tested again.
+PCORE_FN bool cache_separates(const Convex& A, const Convex& B, const Mat3& r, const Vec3& x,
+                              const SeparationCache& cache) {
+  const int code = cache.plane;
+  if ((code > 0 && code <= B.nf) || (code < 0 && -code <= A.nf)) return plane_separates(A, B, r, x, code);
+  if (code == 0 && norm2(cache.axis) > 0.0) return axis_separates(A, B, r, x, cache.axis);
+  return false;
+}
+
 // The kernel with the cache, in A's frame (r, x): what separated the pair last time first, then the
 // full kernel, which records its separating plane; when it finds V = 0 without one, an edge x edge axis
-// is searched and kept. out is in A's frame (as overlap_core's).
+// is searched and kept (not when the bounding spheres are apart: the kernel's first test rejects such
+// a pair anyway, and a compound's piece pairs are often so). out is in A's frame (as overlap_core's).
 PCORE_FN void overlap_core_cached(const Convex& A, const Convex& B, const Mat3& r, const Vec3& x, Contact& out,
                                   SeparationCache& cache) {
-  const int code = cache.plane;
-  if ((code > 0 && code <= B.nf) || (code < 0 && -code <= A.nf)) {
-    if (plane_separates(A, B, r, x, code)) {
-      out = contact_zero();
-      return;
-    }
-  } else if (code == 0 && norm2(cache.axis) > 0.0) {
-    if (axis_separates(A, B, r, x, cache.axis)) {
-      out = contact_zero();
-      return;
-    }
+  if (cache_separates(A, B, r, x, cache)) {
+    out = contact_zero();
+    return;
   }
   overlap_core<true>(A, B, r, x, out, &cache.plane);
   cache.axis = {0.0, 0.0, 0.0};
-  if (!out.overlap && cache.plane == 0) cache.axis = find_edge_axis(A, B, r, x);
+  const double rs = A.radius + B.radius;
+  if (!out.overlap && cache.plane == 0 && dot(x, x) <= rs * rs) cache.axis = find_edge_axis(A, B, r, x);
+}
+
+// The cheap part of overlap_core_cached alone: true when the cache or the kernel's steps 1-3
+// (prefilter_separates) show V = 0, with the cache then as overlap_core_cached leaves it (so that
+// overlap_core_cached need not run). False (cache untouched): overlap_core_cached must run.
+PCORE_FN bool separated_core_cached(const Convex& A, const Convex& B, const Mat3& r, const Vec3& x,
+                                    SeparationCache& cache) {
+  if (cache_separates(A, B, r, x, cache)) return true;
+  Prefilter pf;
+  int code = 0;
+  if (!prefilter_separates(A, B, r, x, pf, &code)) return false;
+  cache.plane = code;
+  cache.axis = {0.0, 0.0, 0.0};
+  return true;
 }
 }  // namespace detail
 

@@ -463,6 +463,52 @@ TEST(Overlap, PiecesCachedMatchesUncached) {
   EXPECT_GT(hits, 0);
 }
 
+TEST(Overlap, PiecesSeparatedCachedAgreesWithKernel) {
+  // pieces_separated_cached (the Kokkos pair style's screening pass): whenever it says "separated",
+  // overlap_pieces_cached returns 0 and leaves the caches exactly as the screen left them; when it
+  // says "not shown", it has not touched the caches. Along drifting trajectories (neighbours that come
+  // into contact), for convex, compound and sphere pairs; both answers must occur.
+  std::mt19937_64 g(12);
+  std::uniform_real_distribution<double> u(0.5, 1.1);
+  int shown = 0, not_shown = 0;
+  const int kP = kMaxPieces * kMaxPieces;
+  for (const char* na : {"cube", "crossp", "hexp", "sphere"})
+    for (const char* nb : {"crossp", "sphenome", "cube", "sphere"}) {
+      const Shape A = make_builtin(na, 0.125), B = make_builtin(nb, 0.125);
+      for (int i = 0; i < 10; ++i) {
+        SeparationCache cache[kP] = {};
+        Pose pa = pose({0.01, -0.02, 0.03}, random_quat(g));
+        const Vec3 dir = random_unit(g);
+        const Quat spin = axis_angle(random_unit(g), 0.02);
+        for (int step = 0; step < 12; ++step) {
+          const double dist = u(g) * (A.radius + B.radius) * (1.0 - 0.04 * step);
+          const Pose pb = pose(pa.x + dir * dist, normalise(spin * pa.q));
+          SeparationCache screened[kP], full[kP];
+          std::copy(cache, cache + kP, screened);
+          std::copy(cache, cache + kP, full);
+          const bool sep = pieces_separated_cached(A, pa, B, pb, screened, kMaxPieces);
+          PieceContact pc[kP];
+          const int n = overlap_pieces_cached(A, pa, B, pb, pc, kP, full, kMaxPieces);
+          for (int s = 0; s < kP; ++s) {
+            const SeparationCache& want = sep ? full[s] : cache[s];
+            EXPECT_EQ(screened[s].plane, want.plane) << na << " " << nb << " step " << step;
+            EXPECT_EQ(vdiff(screened[s].axis, want.axis), 0.0) << na << " " << nb << " step " << step;
+          }
+          if (sep) {
+            EXPECT_EQ(n, 0) << na << " " << nb << " step " << step;
+            ++shown;
+          } else {
+            ++not_shown;
+          }
+          std::copy(full, full + kP, cache);
+          pa.q = normalise(spin * pa.q);
+        }
+      }
+    }
+  EXPECT_GT(shown, 100);
+  EXPECT_GT(not_shown, 100);
+}
+
 TEST(Overlap, EdgeSeparatedNeighboursGiveZero) {
   // The geometry of EdgeEdgeCrossing pulled apart by a gap: no face plane of either cube separates
   // them (only the edge x edge axis z does), so the kernel's exit is "no face of A keeps a polygon and

@@ -122,13 +122,17 @@ if(LAMMPS_WITH_MPI)
     --expect "1 by 1 by 2 MPI processor grid|1 by 2 by 1 MPI processor grid|2 by 1 by 1 MPI processor grid"
     --count "1:^ROUND 1 1 0\\.5 30 0\\.5 *$"
     -- -in ${DECKS}/mpi_two_ranks.in ${VARS})
-  if(NOT LAMMPS_KOKKOS_CUDA)
-    deck_test(mpi.kokkos_two_ranks LABELS "mpi;kokkos" ARGS --np 2
-      --expect "Kokkos active in this run: yes"
-      --expect "1 by 1 by 2 MPI processor grid|1 by 2 by 1 MPI processor grid|2 by 1 by 1 MPI processor grid"
-      --same PE_CPU_KK
-      -- -k on t 1 -sf kk -in ${DECKS}/kokkos_backend.in)
+  # (a CUDA+MPI build: both ranks on the one GPU)
+  if(LAMMPS_KOKKOS_CUDA)
+    set(_kk2 -k on g 1 -sf kk)
+  else()
+    set(_kk2 -k on t 1 -sf kk)
   endif()
+  deck_test(mpi.kokkos_two_ranks LABELS "mpi;kokkos" ARGS --np 2
+    --expect "Kokkos active in this run: yes"
+    --expect "1 by 1 by 2 MPI processor grid|1 by 2 by 1 MPI processor grid|2 by 1 by 1 MPI processor grid"
+    --same PE_CPU_KK
+    -- ${_kk2} -in ${DECKS}/kokkos_backend.in)
   deck_test(mpi.quat_random_two_ranks LABELS mpi ARGS --np 2 ${QRANDOM_EXPECT}
     --expect "1 by 1 by 2 MPI processor grid|1 by 2 by 1 MPI processor grid|2 by 1 by 1 MPI processor grid"
     -- -in ${DECKS}/quat_random.in ${VARS})

@@ -79,8 +79,9 @@ bad_input_tests(kokkos.avec_bad_input ${DECKS}/kokkos_avec_bad.in
 set_tests_properties(kokkos.avec_bad_input.kk_style_without_kokkos kokkos.avec_bad_input.nve_kk_cpu_style
   PROPERTIES LABELS "lammps;kokkos")
 
-if(LAMMPS_WITH_MPI AND NOT LAMMPS_KOKKOS_CUDA)
-  # two ranks, Kokkos (one thread each): device exchange/borders/forward kernels across ranks
+if(LAMMPS_WITH_MPI)
+  # two ranks, Kokkos (one thread each, or both ranks on the one GPU of a CUDA+MPI build): device
+  # exchange/borders/forward kernels across ranks
   kokkos_compare_test(mpi.kokkos_avec_nve_two_ranks LABELS mpi ARGS --np 2 --out ${TMP}/kk_nve_np2
     --kk "${KK1_STR}" --tag KKEROT --file .dump --rtol ${KK_RTOL}
     --expect-kk "1 by 1 by 2 MPI processor grid|1 by 2 by 1 MPI processor grid|2 by 1 by 1 MPI processor grid"
