@@ -28,9 +28,17 @@ if [[ "${POLYHEDRON_GPU_MPI:-off}" == on ]]; then
   export PATH="$OPENMPI_PREFIX/bin:$PATH" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   # shared memory between the ranks of this one host; no network transports to probe
   export OMPI_MCA_pml="${OMPI_MCA_pml:-ob1}" OMPI_MCA_btl="${OMPI_MCA_btl:-self,sm}"
-  { mpicc "$REPO/scripts/mpi_hello.c" -o /tmp/mpi_hello && mpirun --oversubscribe -np 2 /tmp/mpi_hello; } 2>&1 | tee "$LOGS/mpi-hello.txt"
-  PREBUILT="${POLYHEDRON_PREBUILT:-$REPO/.carry/polyhedron-deps-cuda-mpi-built.tar.xz}"
-  INPUTS+=("$REPO/scripts/openmpi.lock")
+  # one rank without mpirun (singleton: how the one-rank tests start lmp) and two under mpirun; if
+  # either fails, the build goes on without MPI, so that the rest of the call is not lost
+  if { mpicc "$REPO/scripts/mpi_hello.c" -o /tmp/mpi_hello && timeout 60 /tmp/mpi_hello &&
+       timeout 60 mpirun --oversubscribe -np 2 /tmp/mpi_hello; } 2>&1 | tee "$LOGS/mpi-hello.txt" &&
+     [[ $(grep -c "allreduce sum 3 " "$LOGS/mpi-hello.txt") -eq 2 ]]; then
+    PREBUILT="${POLYHEDRON_PREBUILT:-$REPO/.carry/polyhedron-deps-cuda-mpi-built.tar.xz}"
+    INPUTS+=("$REPO/scripts/openmpi.lock")
+  else
+    echo "gpu: the MPI check failed (mpi-hello.txt): building without MPI" | tee -a "$LOGS/mpi-hello.txt"
+    export POLYHEDRON_GPU_MPI=off
+  fi
 fi
 want="$(cat "${INPUTS[@]}" | sha256sum | cut -d' ' -f1)"
 if [[ -f "$PREBUILT" ]]; then
