@@ -4,7 +4,8 @@
 # scripts/gpu_build_and_test.sh built everything. Logs and a summary line per case go to $OUT.
 #   bench/bed_gpu/run_gpu_bench.sh [SHAPE NX NZ SETTLE MEASURE]...   (default: cube 30 40 20000 2000)
 # Environment: KEEP=1 / RESUME=1 (below), LB=1 (register-capped kernel), NCU=1 (Nsight Compute),
-# SCREEN_AB=1 (with and without the pair style's screening pass).
+# SCREEN_AB=1 (with and without the pair style's screening pass), RANKS="2 4" (measure runs under
+# mpirun, the ranks sharing the GPU; a CUDA+MPI build).
 # SHAPE spheres: the gran/hooke/history/kk baseline of in.spheres_kk in the cube bed's box (NX*NX*NZ
 # mobile spheres on a frozen floor of touching spheres).
 set -uo pipefail
@@ -53,6 +54,16 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
   done
   grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-$shape-$nx-$nz-measure3.txt" | sed "s/^/measure $shape: /"
   grep -h -E "^BED_STATE" "$LOGS/bed-$shape-$nx-$nz-measure3.txt" | sed "s/^/measure $shape: /"
+  # RANKS="2 4": the same measure run under mpirun with that many ranks sharing the one GPU (a
+  # CUDA+MPI build, issue #7): the MPI path's cost and BED_STATE against the one-rank run
+  for n in ${RANKS:-}; do
+    mpirun --oversubscribe -np "$n" "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
+      -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/bed-$shape-$nx-$nz-ranks$n.txt" 2>&1
+    grep -E "^Loop time" "$LOGS/bed-$shape-$nx-$nz-ranks$n.txt" | awk -v s="$shape" -v n="$n" \
+      '{printf "measure %s ranks %s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, n, $12, $9, $4, $12*$9/$4}'
+    grep -E "MPI processor grid|^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-$shape-$nx-$nz-ranks$n.txt" | sed "s/^/measure $shape ranks $n: /"
+    grep -h -E "^BED_STATE" "$LOGS/bed-$shape-$nx-$nz-ranks$n.txt" | sed "s/^/measure $shape ranks $n: /"
+  done
   # SCREEN_AB=1: the same bed without the pair style's screening pass (POLYHEDRON_KK_SCREEN=0), 3 runs
   # alternating with 3 more runs with it, for a paired comparison on the same warm card
   if [[ ${SCREEN_AB:-0} == 1 ]]; then
