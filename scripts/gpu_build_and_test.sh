@@ -43,7 +43,7 @@ fi
 want="$(cat "${INPUTS[@]}" | sha256sum | cut -d' ' -f1)"
 if [[ -f "$PREBUILT" ]]; then
   mkdir -p "$POLYHEDRON_CACHE" "$REPO/build"
-  top="$(tar -tJf "$PREBUILT" | head -1 | cut -d/ -f1)"
+  top="$(tar -tJf "$PREBUILT" | head -1 | cut -d/ -f1 || true)"   # (head closes the pipe: tar gets SIGPIPE)
   tar -xJf "$PREBUILT" -C "$POLYHEDRON_CACHE"
   if [[ "$(cat "$POLYHEDRON_CACHE/$top/PREBUILT_INPUTS" 2>/dev/null)" != "$want" ]]; then
     echo "gpu: $PREBUILT was built from other sources or patches: building instead" | tee "$LOGS/prebuilt-stale.txt"
@@ -53,6 +53,16 @@ if [[ -f "$PREBUILT" ]]; then
 fi
 if [[ -n "$PREBUILT" && -f "$PREBUILT" ]]; then
   ln -sfn "$POLYHEDRON_CACHE/$top" "$REPO/build/deps"
+  # Kokkos's CMake package names the CUDA libraries where the build machine had them (there lib64 is
+  # a link to lib; here it may be the other way): point every missing one at this machine's copy
+  kcfg="$POLYHEDRON_CACHE/$top/install/lib/cmake/Kokkos/KokkosConfig.cmake"
+  cuda_root="$(cd "$(dirname "$(command -v nvcc)")/.." && pwd)"
+  for lib in $(grep -o '"/[^"]*\.so"' "$kcfg" | tr -d '"' | sort -u); do
+    [[ -e "$lib" ]] && continue
+    here="$(find -L "$cuda_root" -path "*$(basename "$(dirname "$lib")")/$(basename "$lib")" 2>/dev/null | head -1 || true)"
+    [[ -z "$here" ]] && here="$(find -L "$cuda_root" -name "$(basename "$lib")" 2>/dev/null | head -1 || true)"
+    [[ -n "$here" ]] && sed -i "s|\"$lib\"|\"$here\"|" "$kcfg" && echo "gpu: KokkosConfig.cmake: $lib -> $here" || true
+  done
   LD_LIBRARY_PATH="$REPO/build/deps/install/lib" "$REPO/build/deps/install/bin/lmp" -h > "$LOGS/bootstrap.txt" 2>&1 \
     || { tail -20 "$LOGS/bootstrap.txt"; exit 1; }
   echo "gpu: prebuilt CUDA dependencies $PREBUILT -> $POLYHEDRON_CACHE/$top" | tee -a "$LOGS/bootstrap.txt"
