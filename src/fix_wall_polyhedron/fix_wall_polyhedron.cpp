@@ -8,6 +8,7 @@
 #include "force.h"
 #include "group.h"
 #include "memory.h"
+#include "modify.h"
 #include "update.h"
 #include "utils.h"
 
@@ -22,6 +23,44 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 static const char *const kWallName[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+
+namespace {
+// Modify's stored per-atom restart entries are protected; a member pointer taken in a derived class
+// reads them from any Modify (legal access, no cast of the object).
+struct RestartEntries : Modify {
+  static int Modify::*count() { return &RestartEntries::nfix_restart_peratom; }
+  static char **Modify::*ids() { return &RestartEntries::id_restart_peratom; }
+  static char **Modify::*styles() { return &RestartEntries::style_restart_peratom; }
+};
+
+// Restarts between fix wall/polyhedron and wall/polyhedron/kk (and /kk/device, /kk/host): LAMMPS gives a
+// fix its per-atom restart data only when the stored fix ID AND style match. The variants store the
+// same records (pack_restart of this class), so a stored entry of this ID written by another variant
+// is renamed to this fix's style (from post_constructor(): Modify::add_fix sets a suffixed style only
+// after the constructor, and looks for the restart entries after post_constructor()).
+void adopt_restart_of_variants(Modify *modify, const char *id, const char *style)
+{
+  const int n = modify->*RestartEntries::count();
+  char **ids = modify->*RestartEntries::ids();
+  char **styles = modify->*RestartEntries::styles();
+  for (int i = 0; i < n; i++) {
+    if (strcmp(ids[i], id) != 0 || strcmp(styles[i], style) == 0) continue;
+    bool variant = false;    // (utils::strmatch has no groups)
+    for (const char *v : {"wall/polyhedron", "wall/polyhedron/kk", "wall/polyhedron/kk/device", "wall/polyhedron/kk/host"})
+      variant |= strcmp(styles[i], v) == 0;
+    if (!variant) continue;
+    delete[] styles[i];
+    styles[i] = utils::strdup(style);
+  }
+}
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallPolyhedron::post_constructor()
+{
+  adopt_restart_of_variants(modify, id, style);
+}
 
 /* ---------------------------------------------------------------------- */
 

@@ -28,6 +28,9 @@ class FixWallPolyhedron : public Fix {
   FixWallPolyhedron(class LAMMPS *, int, char **);
   ~FixWallPolyhedron() override;
   int setmask() override;
+  // restart records written by the other variant (CPU <-> /kk): adopted here, where the style name
+  // is final (Modify sets a suffixed style after the constructor) and before Modify looks them up
+  void post_constructor() override;
   void init() override;
   void setup(int) override;
   void post_force(int) override;

@@ -81,6 +81,18 @@ kokkos_compare_test(lammps.kokkos_pair_restart_kk_to_cpu ARGS --out ${TMP}/xrest
   --expect-kk "All restart file peratom fix info was re-assigned" --expect-kk "pair polyhedron/volume, perpetual"
   -- -in ${DECKS}/pair_restart_cross.in ${VARS} -var rname xrestart_k2c)
 
+# fix wall/polyhedron restarts between the variants, both ways, with the walls' tangential springs
+# (wall_restart_cross.in: sticking, sliding and multi-piece wall contacts; without the adoption of the
+# other variant's records the springs restart at zero and the STATE differs)
+kokkos_compare_test(lammps.kokkos_wall_restart_cpu_to_kk ARGS --out ${TMP}/xwall_c2k
+  --kk "${_kkd} -var part read" --tag STATE --rtol 1e-10
+  --expect-kk "Resetting peratom fix info from restart file:.*\n.*fix style: wall/polyhedron/kk, fix ID: floor"
+  -- -in ${DECKS}/wall_restart_cross.in ${VARS} -var rname xwall_c2k)
+kokkos_compare_test(lammps.kokkos_wall_restart_kk_to_cpu ARGS --out ${TMP}/xwall_k2c
+  --ref "${_kkd}" --kk "${_kkd} -var part read -var cpu_wall 1" --tag STATE --rtol 1e-10
+  --expect-kk "Resetting peratom fix info from restart file:.*\n.*fix style: wall/polyhedron, fix ID: floor"
+  -- -in ${DECKS}/wall_restart_cross.in ${VARS} -var rname xwall_k2c)
+
 # (fix heat/polyhedron/kk on the /kk pair's device contact records: heat.cmake's kokkos.heat.* tests)
 
 foreach(w "wall_rest|^REST_OK$" "wall_drop|^RESTITUTION_OK$" "wall_slide|^SLIDE_OK$" "wall_edge|^EDGE45_OK$"
