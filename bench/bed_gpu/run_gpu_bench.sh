@@ -15,6 +15,12 @@ LOGS="${OUT:-$REPO/build/gpu-logs}"; mkdir -p "$LOGS"
 read -r -a KK <<< "${KK_ARGS:--k on g 1 -sf kk -pk kokkos neigh half newton off}"
 declare -A RADIUS=([cube]=0.0043301270189221933 [sphenome]=0.0052705269063011307 [hexp]=0.008336861699178303)
 args=("$@"); [[ ${#args[@]} -eq 0 ]] && args=(cube 30 40 20000 2000)
+# rate LABEL LOG [SKIP]: one "LABEL: N atoms S steps loop T s -> R particle-steps/s" line per timed run
+# of LOG (the first SKIP runs left out), the lines summarize.py reads
+rate() {
+  grep -E "^Loop time" "$2" | tail -n +$((${3:-0} + 1)) | awk -v l="$1" \
+    '{printf "%s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", l, $12, $9, $4, $12*$9/$4}'
+}
 (nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader 2>/dev/null || lscpu | grep "Model name") | tee "$LOGS/bench-machine.txt"
 for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
   shape=${args[k]} nx=${args[k+1]} nz=${args[k+2]} settle=${args[k+3]} measure=${args[k+4]}
@@ -25,8 +31,7 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
       { echo "spheres $nx $nz: no SPHERES_SETTLED line; the log ends with:"; tail -n 8 "$LOGS/bed-spheres-$nx-$nz.txt"; }
     [[ $(grep -c "^Loop time" "$LOGS/bed-spheres-$nx-$nz.txt") -ge 4 ]] ||
       { echo "spheres $nx $nz: measure runs incomplete; the log ends with:"; tail -n 8 "$LOGS/bed-spheres-$nx-$nz.txt"; }
-    grep -E "^Loop time" "$LOGS/bed-spheres-$nx-$nz.txt" | tail -n +2 | awk \
-      '{printf "measure spheres: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", $12, $9, $4, $12*$9/$4}'
+    rate "measure spheres" "$LOGS/bed-spheres-$nx-$nz.txt" 1
     grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-spheres-$nx-$nz.txt" | tail -5 | sed "s/^/measure spheres: /"
     continue
   fi
@@ -49,8 +54,7 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
   for rep in 1 2 3; do
     "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" -var in "$rst" \
       -var radius "$r" -var measure "$measure" > "$LOGS/bed-$shape-$nx-$nz-measure$rep.txt" 2>&1
-    grep -E "^Loop time" "$LOGS/bed-$shape-$nx-$nz-measure$rep.txt" | awk -v s="$shape" \
-      '{printf "measure %s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, $12, $9, $4, $12*$9/$4}'
+    rate "measure $shape" "$LOGS/bed-$shape-$nx-$nz-measure$rep.txt"
   done
   grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-$shape-$nx-$nz-measure3.txt" | sed "s/^/measure $shape: /"
   grep -h -E "^BED_STATE" "$LOGS/bed-$shape-$nx-$nz-measure3.txt" | sed "s/^/measure $shape: /"
@@ -59,8 +63,7 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
   for n in ${RANKS:-}; do
     mpirun --oversubscribe -np "$n" "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
       -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/bed-$shape-$nx-$nz-ranks$n.txt" 2>&1
-    grep -E "^Loop time" "$LOGS/bed-$shape-$nx-$nz-ranks$n.txt" | awk -v s="$shape" -v n="$n" \
-      '{printf "measure %s ranks %s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, n, $12, $9, $4, $12*$9/$4}'
+    rate "measure $shape ranks $n" "$LOGS/bed-$shape-$nx-$nz-ranks$n.txt"
     grep -E "MPI processor grid|^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/bed-$shape-$nx-$nz-ranks$n.txt" | sed "s/^/measure $shape ranks $n: /"
     grep -h -E "^BED_STATE" "$LOGS/bed-$shape-$nx-$nz-ranks$n.txt" | sed "s/^/measure $shape ranks $n: /"
   done
@@ -71,8 +74,7 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
       for sw in 0 1; do
         POLYHEDRON_KK_SCREEN=$sw "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
           -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/bed-$shape-$nx-$nz-screen$sw-$rep.txt" 2>&1
-        grep -E "^Loop time" "$LOGS/bed-$shape-$nx-$nz-screen$sw-$rep.txt" | awk -v s="$shape" -v w="$sw" \
-          '{printf "measure %s screen %s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, w ? "on" : "off", $12, $9, $4, $12*$9/$4}'
+        rate "measure $shape screen $([[ $sw == 1 ]] && echo on || echo off)" "$LOGS/bed-$shape-$nx-$nz-screen$sw-$rep.txt"
       done
     done
     grep -E "^Pair " "$LOGS/bed-$shape-$nx-$nz-screen0-3.txt" | sed "s/^/measure $shape screen off: /"
@@ -82,8 +84,7 @@ for ((k = 0; k + 4 < ${#args[@]} + 1; k += 5)); do
   if [[ ${LB:-0} == 1 ]]; then
     POLYHEDRON_KK_LAUNCH_BOUNDS=1 "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
       -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/bed-$shape-$nx-$nz-measure-lb.txt" 2>&1
-    grep -E "^Loop time" "$LOGS/bed-$shape-$nx-$nz-measure-lb.txt" | awk -v s="$shape" \
-      '{printf "measure %s launch-bounds(128,4): %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", s, $12, $9, $4, $12*$9/$4}'
+    rate "measure $shape launch-bounds(128,4)" "$LOGS/bed-$shape-$nx-$nz-measure-lb.txt"
   fi
   # NCU=1: Nsight Compute on one launch of the pair kernel of this bed (occupancy, limiters, memory)
   if [[ ${NCU:-0} == 1 ]] && command -v ncu > /dev/null; then

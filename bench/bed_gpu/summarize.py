@@ -2,12 +2,14 @@
 """Table and plot of the GPU bed benchmark (issue #6) from the logs run_gpu_bench.sh wrote.
 
 Reads every bench-summary.txt under the given log folders (bench/gpu_logs/<session>/callN/bed-*/),
-one row per (shape, atom count): the 3 measure runs' particle-steps/s (mean, sample sd), the settle
-steps before them, the kinetic energy per particle after them, the Pair share of the time. Spheres
-rows (pair gran/hooke/history/kk, same box) are the baseline: each polyhedral row gets its cost
-factor against the spheres row of the nearest atom count. Writes results/bed_gpu.{csv,md,png}.
+one row per (card, shape, atom count), the first call in folder order: the 3 measure runs'
+particle-steps/s (mean, sample sd), the settle steps before them, the kinetic energy per particle
+after them, the Pair share of the time. Spheres rows (pair gran/hooke/history/kk, same box) are the
+baseline: each polyhedral row gets its cost factor against the spheres row of the same card and the
+nearest atom count (within 30 %). Writes results/bed_gpu.{csv,md,png}.
 
-  build/venv/bin/python bench/bed_gpu/summarize.py bench/gpu_logs/20261213-h100-session5
+  build/venv/bin/python bench/bed_gpu/summarize.py bench/gpu_logs/20261214-h200-session6 \
+      bench/gpu_logs/20261213-h100-session5
 """
 import argparse
 import csv

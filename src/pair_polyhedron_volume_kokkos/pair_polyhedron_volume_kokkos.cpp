@@ -440,7 +440,7 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
       Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType>(0, ncand), scr);
     }
     int nclip = 0;
-    PairPolyhedronVolumeCompact<DeviceType> cmp;
+    PairPolyhedronVolumeScan<DeviceType, true> cmp;
     cmp.k = k;
     Kokkos::parallel_scan(Kokkos::RangePolicy<DeviceType>(0, ncand), cmp, nclip);
     k.cand = d_clip;

@@ -21,9 +21,9 @@
 
    Kernels (compute()): (1) a scan over the local atoms: bounding-sphere test of every neighbour
    (what the CPU style does first), zero the history of the rejected ones, compact the candidates
-   (i, jj) in (ilist, neighbour) order; (2) a scan over the candidates, the screen: pairs that their
+   (i, jj) in (ilist, neighbour) order; (2) the screen over the candidates: pairs that their
    separation caches or the core's cheap tests show apart (pcore::pieces_separated_cached) are
-   finished there, the others compacted; (3) one thread per remaining pair: the core's
+   finished there, the others compacted by a second scan; (3) one thread per remaining pair: the core's
    overlap_pieces_cached (the clip), the law, history, f/torque by atomic adds on both atoms,
    energy/virial as a reduction. The screen changes no result (the pair kernel would reach the same
    answer and caches): it keeps the pairs that need the clip together, so that fewer threads of a
@@ -163,31 +163,24 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   }
 };
 
-// kernel 1 as its own functor (parallel_scan takes the functor's value_type: an int here)
-template <class DeviceType> struct PairPolyhedronVolumeScan {
+// the two scans as functors (parallel_scan takes the functor's value_type: an int here): kernel 1
+// over ilist (candidates), or the compaction of the screen's survivors over the candidates
+template <class DeviceType, bool kCompact = false> struct PairPolyhedronVolumeScan {
   typedef DeviceType device_type;
   typedef int value_type;
   PairPolyhedronVolumeKernel<DeviceType> k;
-  KOKKOS_INLINE_FUNCTION void operator()(const int ii, int &offset, const bool final) const
+  KOKKOS_INLINE_FUNCTION void operator()(const int n, int &offset, const bool final) const
   {
-    k.candidates(ii, offset, final);
+    if (kCompact) k.compact(n, offset, final);
+    else k.candidates(n, offset, final);
   }
 };
 
-// the screen (parallel_for over the candidates; a scan would run it twice) and its compaction
+// the screen (parallel_for over the candidates; a scan would run it twice)
 template <class DeviceType, int MAXPC> struct PairPolyhedronVolumeScreen {
   typedef DeviceType device_type;
   PairPolyhedronVolumeKernel<DeviceType> k;
   KOKKOS_INLINE_FUNCTION void operator()(const int c) const { k.keep(c) = k.template screen<MAXPC>(c); }
-};
-template <class DeviceType> struct PairPolyhedronVolumeCompact {
-  typedef DeviceType device_type;
-  typedef int value_type;
-  PairPolyhedronVolumeKernel<DeviceType> k;
-  KOKKOS_INLINE_FUNCTION void operator()(const int c, int &offset, const bool final) const
-  {
-    k.compact(c, offset, final);
-  }
 };
 
 template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhedronVolume {

@@ -27,7 +27,9 @@ PCORE_FN PCORE_KERNEL_INLINE Vec3 clip_edge_point(const Vec3& pa, double da, con
 
 // Sutherland-Hodgman against the half-space n.x <= d. Returns the output count (0 = empty), or -1
 // when no vertex is strictly outside (nothing to clip; out is untouched). out must hold nin + 1 points.
-PCORE_FN int clip_polygon(const Vec3* in, int nin, Vec3* out, const Vec3& n, double d) {
+// Forced inline: gcc's own choice flips with the size of its callers (overlap_core outlined it after a
+// refactor of its steps 1-3, +3.6 % instructions per touching cube pair).
+PCORE_FN PCORE_KERNEL_INLINE int clip_polygon(const Vec3* in, int nin, Vec3* out, const Vec3& n, double d) {
   double dist[kMaxPoly];
   bool any_out = false, any_in = false;
   for (int i = 0; i < nin; ++i) {

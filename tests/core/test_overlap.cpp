@@ -384,6 +384,22 @@ TEST(Overlap, RelFrameInterfaceMatchesWorld) {
   }
 }
 
+// A drifting neighbour pair: B at a random direction from A, at u x (R_A + R_B) shrinking by 4 % per
+// step, while A spins by 0.02 rad per step (neighbours that come into contact); f(pa, pb, step).
+template <class F>
+void drifting_pair(std::mt19937_64& g, std::uniform_real_distribution<double>& u, const Shape& A, const Shape& B,
+                   F f) {
+  Pose pa = pose({0.01, -0.02, 0.03}, random_quat(g));
+  const Vec3 dir = random_unit(g);
+  const Quat spin = axis_angle(random_unit(g), 0.02);
+  for (int step = 0; step < 12; ++step) {
+    const double dist = u(g) * (A.radius + B.radius) * (1.0 - 0.04 * step);
+    const Pose pb = pose(pa.x + dir * dist, normalise(spin * pa.q));
+    f(pa, pb, step);
+    pa.q = normalise(spin * pa.q);
+  }
+}
+
 TEST(Overlap, SeparationCacheMatchesUncached) {
   // A drifting pair evaluated step after step with one cache: every result equals overlap_convex's
   // bit for bit (hits return exact zeros only where a plane or axis separates), and the cache gets
@@ -397,12 +413,7 @@ TEST(Overlap, SeparationCacheMatchesUncached) {
       const Shape A = make_builtin(na, 0.125), B = make_builtin(nb, 0.125);
       for (int i = 0; i < 20; ++i) {
         SeparationCache cache{0, {0.0, 0.0, 0.0}};
-        Pose pa = pose({0.01, -0.02, 0.03}, random_quat(g));
-        const Vec3 dir = random_unit(g);
-        const Quat spin = axis_angle(random_unit(g), 0.02);
-        for (int step = 0; step < 12; ++step) {
-          const double dist = u(g) * (A.radius + B.radius) * (1.0 - 0.04 * step);
-          const Pose pb = pose(pa.x + dir * dist, normalise(spin * pa.q));
+        drifting_pair(g, u, A, B, [&](const Pose& pa, const Pose& pb, int) {
           const Contact ref = cc(A.piece[0], pa, B.piece[0], pb);
           const Contact k = overlap_convex_cached(A.piece[0], pa, B.piece[0], pb, cache);
           ASSERT_TRUE(finite(k));
@@ -413,8 +424,7 @@ TEST(Overlap, SeparationCacheMatchesUncached) {
             ++separated;
             filled += cache.plane != 0 || norm2(cache.axis) > 0.0;
           }
-          pa.q = normalise(spin * pa.q);
-        }
+        });
       }
     }
   EXPECT_GT(filled, separated / 2);
@@ -432,12 +442,7 @@ TEST(Overlap, PiecesCachedMatchesUncached) {
       const Shape A = make_builtin(na, 0.125), B = make_builtin(nb, 0.125);
       for (int i = 0; i < 10; ++i) {
         SeparationCache cache[kMaxPieces * kMaxPieces] = {};
-        Pose pa = pose({0.01, -0.02, 0.03}, random_quat(g));
-        const Vec3 dir = random_unit(g);
-        const Quat spin = axis_angle(random_unit(g), 0.02);
-        for (int step = 0; step < 12; ++step) {
-          const double dist = u(g) * (A.radius + B.radius) * (1.0 - 0.04 * step);
-          const Pose pb = pose(pa.x + dir * dist, normalise(spin * pa.q));
+        drifting_pair(g, u, A, B, [&](const Pose& pa, const Pose& pb, int) {
           PieceContact ref[kMaxPieces * kMaxPieces], got[kMaxPieces * kMaxPieces];
           const int nr = overlap_pieces(A, pa, B, pb, ref, kMaxPieces * kMaxPieces);
           const int ng = overlap_pieces_cached(A, pa, B, pb, got, kMaxPieces * kMaxPieces, cache, kMaxPieces);
@@ -455,8 +460,7 @@ TEST(Overlap, PiecesCachedMatchesUncached) {
               const SeparationCache& c = cache[k * kMaxPieces + l];
               hits += c.plane != 0 || norm2(c.axis) > 0.0;
             }
-          pa.q = normalise(spin * pa.q);
-        }
+        });
       }
     }
   EXPECT_EQ(compared, 6 * 10 * 12);
@@ -477,12 +481,7 @@ TEST(Overlap, PiecesSeparatedCachedAgreesWithKernel) {
       const Shape A = make_builtin(na, 0.125), B = make_builtin(nb, 0.125);
       for (int i = 0; i < 10; ++i) {
         SeparationCache cache[kP] = {};
-        Pose pa = pose({0.01, -0.02, 0.03}, random_quat(g));
-        const Vec3 dir = random_unit(g);
-        const Quat spin = axis_angle(random_unit(g), 0.02);
-        for (int step = 0; step < 12; ++step) {
-          const double dist = u(g) * (A.radius + B.radius) * (1.0 - 0.04 * step);
-          const Pose pb = pose(pa.x + dir * dist, normalise(spin * pa.q));
+        drifting_pair(g, u, A, B, [&](const Pose& pa, const Pose& pb, int step) {
           SeparationCache screened[kP], full[kP];
           std::copy(cache, cache + kP, screened);
           std::copy(cache, cache + kP, full);
@@ -501,8 +500,7 @@ TEST(Overlap, PiecesSeparatedCachedAgreesWithKernel) {
             ++not_shown;
           }
           std::copy(full, full + kP, cache);
-          pa.q = normalise(spin * pa.q);
-        }
+        });
       }
     }
   EXPECT_GT(shown, 100);
