@@ -2,7 +2,8 @@
 """Table and plot of the GPU bed benchmark (issue #6) from the logs run_gpu_bench.sh wrote.
 
 Reads every bench-summary.txt under the given log folders (bench/gpu_logs/<session>/callN/bed-*/),
-one row per (card, shape, atom count), the first call in folder order: the 3 measure runs'
+one row per (card, shape, atom count), the most settled bed (lowest KE; first call in folder order on
+a tie): the 3 measure runs'
 particle-steps/s (mean, sample sd), the settle steps before them, the kinetic energy per particle
 after them, the Pair share of the time. Spheres rows (pair gran/hooke/history/kk, same box) are the
 baseline: each polyhedral row gets its cost factor against the spheres row of the same card and the
@@ -88,13 +89,15 @@ def main():
             rows += parse(os.path.dirname(summ), card)
     if not rows:
         sys.exit("summarize: no measure lines found")
-    # one row per (card, shape, atoms): the first call (in folder order) that measured it
-    seen, uniq = set(), []
+    # one row per (card, shape, atoms): the most settled bed (lowest KE per particle: a bed resumed
+    # in a later call, RESUME=1), the first call in folder order on a tie
+    best = {}
     for r in rows:
         k = (r["card"], r["shape"], r["atoms"])
-        if k not in seen:
-            seen.add(k)
-            uniq.append(r)
+        ke = r.get("ke") if r.get("ke") is not None else float("inf")
+        if k not in best or ke < best[k][0]:
+            best[k] = (ke, r)
+    uniq = [v[1] for v in best.values()]
     spheres = [r for r in uniq if r["shape"] == "spheres"]
     for r in uniq:
         r["mean"] = statistics.mean(r["rates"])

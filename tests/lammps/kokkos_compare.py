@@ -3,13 +3,19 @@
 same numbers (atom_style polyhedron/kk, fix nve/polyhedron/kk, ...: issue #6).
 
   kokkos_compare.py --out PREFIX [--ref "ARGS"] --kk "ARGS" [--np N] [--tag TAG]... [--file SUFFIX]...
-                    [--rtol R] [--expect-kk REGEX]... -- <common lmp arguments>
+                    [--rtol R] [--groups SPEC] [--expect-kk REGEX]... -- <common lmp arguments>
 
 Each run gets -var out PREFIX.ref / PREFIX.kk (the deck writes its files as ${out}SUFFIX) plus its own
 ARGS (e.g. --kk "-k on t 2 -sf kk"). Compared: every stdout line starting with TAG (same count, same
 non-numeric words, numbers within R relative: |a-b| <= R max(|a|,|b|)), and every line of the files
 ${out}SUFFIX of both runs. --expect-kk: regexes the Kokkos run's output must contain (e.g. the atom
 style that `info system` reports). Prints the largest relative difference seen.
+
+--groups SPEC: the numbers of each TAG line are components of vectors, compared against the vector's
+magnitude: |a_k - b_k| <= R max(|a|, |b|) over the group (e.g. "4*(3,3,4,3)": x, v, quat, angmom of
+four atoms; numbers after the spec are groups of one). A component that is ~1e-17 of its vector (vz of
+a particle at rest on a wall, a quaternion component that is zero by symmetry) carries only the
+rounding of the other components; per component, FMA on a GPU alone makes it differ by O(1).
 """
 import argparse
 import os
@@ -34,7 +40,31 @@ def run(args, np_):
     return p.returncode, p.stdout
 
 
-def compare_lines(what, a, b, rtol, problems, worst):
+def parse_groups(spec):
+    """'4*(3,3,4,3),1' -> [3, 3, 4, 3, 3, 3, 4, 3, 3, 3, 4, 3, 3, 3, 4, 3, 1]"""
+    out = []
+    for m in re.finditer(r"(\d+)\*\(([\d,]+)\)|(\d+)", spec or ""):
+        if m.group(1):
+            out += int(m.group(1)) * [int(k) for k in m.group(2).split(",")]
+        else:
+            out.append(int(m.group(3)))
+    return out
+
+
+def group_scales(vals, groups):
+    """Per number: the larger magnitude of its group in either run (groups of one past the spec)."""
+    scales, k = [], 0
+    for g in groups + [1] * len(vals):
+        if k >= len(vals):
+            break
+        chunk = vals[k:k + g]
+        norm = max(sum(x * x for x in side) ** 0.5 for side in zip(*chunk))
+        scales += [norm] * len(chunk)
+        k += g
+    return scales
+
+
+def compare_lines(what, a, b, rtol, problems, worst, groups=None):
     if len(a) != len(b):
         problems.append(f"{what}: {len(a)} lines (CPU) vs {len(b)} (Kokkos)")
         return
@@ -45,14 +75,19 @@ def compare_lines(what, a, b, rtol, problems, worst):
         if len(wa) != len(wb):
             problems.append(f"{what}: '{la}' vs '{lb}'")
             continue
+        pairs = []
         for x, y in zip(wa, wb):
             # key=value words: the same key, then the values as numbers
             if "=" in x and "=" in y and x.split("=", 1)[0] == y.split("=", 1)[0]:
                 x, y = x.split("=", 1)[1], y.split("=", 1)[1]
+            pairs.append((x, y))
+        nums = [(float(x), float(y)) for x, y in pairs if NUM.match(x) and NUM.match(y)]
+        scales = iter(group_scales(nums, groups) if groups else [max(abs(fx), abs(fy)) for fx, fy in nums])
+        for x, y in pairs:
             if NUM.match(x) and NUM.match(y):
                 fx, fy = float(x), float(y)
                 d = abs(fx - fy)
-                scale = max(abs(fx), abs(fy))
+                scale = next(scales)
                 rel = d / scale if scale > 0 else 0.0
                 worst[0] = max(worst[0], rel)
                 if d > rtol * scale:
@@ -70,6 +105,7 @@ def main():
     ap.add_argument("--tag", action="append", default=[])
     ap.add_argument("--file", action="append", default=[])
     ap.add_argument("--rtol", type=float, default=1e-12)
+    ap.add_argument("--groups", default="")
     ap.add_argument("--expect-kk", action="append", default=[])
     ap.add_argument("lmp_args", nargs=argparse.REMAINDER)
     a = ap.parse_args()
@@ -88,7 +124,7 @@ def main():
     worst = [0.0]
     for tag in a.tag:
         sel = {s: [l.strip() for l in outs[s].splitlines() if l.startswith(tag + " ")] for s in outs}
-        compare_lines(tag, sel["ref"], sel["kk"], a.rtol, problems, worst)
+        compare_lines(tag, sel["ref"], sel["kk"], a.rtol, problems, worst, parse_groups(a.groups))
     for suf in a.file:
         try:
             la = open(f"{a.out}.ref{suf}").read().splitlines()

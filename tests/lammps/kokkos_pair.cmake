@@ -83,13 +83,16 @@ kokkos_compare_test(lammps.kokkos_pair_restart_kk_to_cpu ARGS --out ${TMP}/xrest
 
 # fix wall/polyhedron restarts between the variants, both ways, with the walls' tangential springs
 # (wall_restart_cross.in: sticking, sliding and multi-piece wall contacts; without the adoption of the
-# other variant's records the springs restart at zero and the STATE differs)
+# other variant's records the springs restart at zero and the STATE differs at ~1e-4). Compared per
+# vector (x, v, quat, angmom of atoms 1-4: --groups): on CUDA (H100, session 7) FMA alone moved
+# components that are ~1e-17 of their vector (vz of a cube at rest, an angmom component of 6e-25 in a
+# vector of 1.6e-8) by up to 0.4 relative, while every vector agreed to 1e-12 of its magnitude.
 kokkos_compare_test(lammps.kokkos_wall_restart_cpu_to_kk ARGS --out ${TMP}/xwall_c2k
-  --kk "${_kkd} -var part read" --tag STATE --rtol 1e-10
+  --kk "${_kkd} -var part read" --tag STATE --rtol 1e-10 --groups "4*(3,3,4,3)"
   --expect-kk "Resetting peratom fix info from restart file:.*\n.*fix style: wall/polyhedron/kk, fix ID: floor"
   -- -in ${DECKS}/wall_restart_cross.in ${VARS} -var rname xwall_c2k)
 kokkos_compare_test(lammps.kokkos_wall_restart_kk_to_cpu ARGS --out ${TMP}/xwall_k2c
-  --ref "${_kkd}" --kk "${_kkd} -var part read -var cpu_wall 1" --tag STATE --rtol 1e-10
+  --ref "${_kkd}" --kk "${_kkd} -var part read -var cpu_wall 1" --tag STATE --rtol 1e-10 --groups "4*(3,3,4,3)"
   --expect-kk "Resetting peratom fix info from restart file:.*\n.*fix style: wall/polyhedron, fix ID: floor"
   -- -in ${DECKS}/wall_restart_cross.in ${VARS} -var rname xwall_k2c)
 
