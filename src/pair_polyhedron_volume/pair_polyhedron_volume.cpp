@@ -122,7 +122,7 @@ pcore::LawBodies PairPolyhedronVolume::make_bodies(int a, int b, const pcore::Po
   bodies.wa = world_omega(quat[a], angmom[a], &inertia[3 * type[a]]);
   bodies.wb = world_omega(quat[b], angmom[b], &inertia[3 * type[b]]);
   bodies.mstar = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
-  bodies.aref = std::cbrt(type_volume[type[a]] * type_volume[type[b]]);
+  bodies.aref = aref_of(type[a], type[b]);
   return bodies;
 }
 
@@ -415,6 +415,11 @@ void PairPolyhedronVolume::init_style()
     type_volume[t] = s->volume;
     pmax = MAX(pmax, npieces_of(t));
   }
+  // once per type pair, not per contact (the /kk style copies this table to the device)
+  ntab = nt + 1;
+  type_aref.assign(ntab * ntab, 0.0);
+  for (int t = 1; t <= nt; t++)
+    for (int u = 1; u <= nt; u++) type_aref[t * ntab + u] = std::cbrt(type_volume[t] * type_volume[u]);
   for (int t = 1; t <= nt; t++)
     for (int u = t; u <= nt; u++) {
       const pcore::Shape *s = avec->shapes.shape_of_type(t), *w = avec->shapes.shape_of_type(u);
@@ -500,7 +505,7 @@ void PairPolyhedronVolume::check_timestep()
       pcore::LawParams p;
       p.kv = kv[t][u];
       p.energy = energy_form;
-      const double k = pcore::law_stiffness(p, MIN(asec[t], asec[u]), std::cbrt(type_volume[t] * type_volume[u]));
+      const double k = pcore::law_stiffness(p, MIN(asec[t], asec[u]), aref_of(t, u));
       if (k > kmax) kmax = k, ik = t, jk = u;
     }
   omega_max = pcore::contact_omega(kmax, mmin);

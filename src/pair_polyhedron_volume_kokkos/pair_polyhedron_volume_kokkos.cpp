@@ -322,8 +322,8 @@ template <class DeviceType> double PairPolyhedronVolumeKokkos<DeviceType>::init_
   return PairPolyhedronVolume::init_one(i, j);
 }
 
-// The per-type tables of the base class (law parameters, inertia, A_ref) on the device. A_ref is
-// computed here with the CPU style's expression so that both styles use the same bits.
+// The per-type tables of the base class (law parameters, inertia, A_ref) on the device: the CPU
+// style's own values, so that both styles use the same bits.
 template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::update_params()
 {
   const int n = atom->ntypes + 1;
@@ -337,7 +337,7 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::update_
     for (int k = 0; k < 3; k++) h_inertia(t, k) = inertia[3 * t + k];
     for (int u = 1; u < n; u++) {
       h_law(t, u) = law_params[t][u];
-      h_aref(t, u) = std::cbrt(type_volume[t] * type_volume[u]);
+      h_aref(t, u) = aref_of(t, u);
     }
   }
   Kokkos::deep_copy(d_law, h_law);
