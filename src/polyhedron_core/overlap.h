@@ -11,8 +11,9 @@
 // B's vertices only against the planes of A's faces that are not entirely outside one plane of B
 // (live_a): a face of A entirely outside a plane of B does not meet B, and if A ∩ B is not empty,
 // A ∩ B = A' ∩ B with A' the intersection of the half-spaces of the faces of A that meet B (4b').
-// The boundary of I is the union of A's faces clipped by B's cutting planes and B's faces clipped by
-// A's cutting planes of live_a (sign-only Sutherland-Hodgman, polygon.h), the other body's most
+// The boundary of I is the union of A's faces clipped by the cutting planes of B's faces that can meet
+// A (alive_b: 4d', once A ∩ B is shown not empty; else by all of B's cutting planes) and B's faces
+// clipped by A's cutting planes of live_a (sign-only Sutherland-Hodgman, polygon.h), the other body's most
 // separating plane first, then in index order (one global order). When no face of A keeps a polygon,
 // I is empty or I = B (checked against the remaining candidate planes of A). V and the first moment
 // come from cones on these polygons from a local origin inside I (a vertex of I); S_A, S_B, M_A and
@@ -121,14 +122,14 @@ PCORE_FN PCORE_KERNEL_INLINE const Vec3* clip_by_mask(Vec3* buf, Vec3* tmp, int&
 // output count into out (0 = empty), or -1 when no vertex is strictly outside (out untouched).
 PCORE_FN PCORE_KERNEL_INLINE int clip_face_first(const Convex& X, int f, const Vec3* verts, const double* dg, Vec3* out) {
   const int k0 = X.loop_start[f], k1 = X.loop_start[f + 1];
-  bool any_out = false, any_in = false;
+  double hi = -INFINITY, lo = INFINITY;  // clip_polygon's flags
   for (int k = k0; k < k1; ++k) {
     const double s = dg[X.loop[k]];
-    any_out |= s > 0.0;
-    any_in |= s <= 0.0;
+    hi = s > hi ? s : hi;
+    lo = s < lo ? s : lo;
   }
-  if (!any_out) return -1;
-  if (!any_in) return 0;
+  if (!(hi > 0.0)) return -1;
+  if (!(lo <= 0.0)) return 0;
   int nout = 0;
   int ip = X.loop[k1 - 1];
   double dp = dg[ip];
@@ -242,13 +243,13 @@ PCORE_FN void near_bits(const Vec3* p, int np, unsigned mask, const Vec3* pn, co
   }
 }
 
-// Per candidate face f of X: cut[f] = OR of its vertices' outside bits (minus skip[f]); returns the
-// faces not entirely outside one plane of the other body.
+// Per candidate face f of X: cut[f] = OR of its vertices' outside bits (minus skip[f]; skip may be
+// null: none); returns the faces not entirely outside one plane of the other body.
 PCORE_FN PCORE_KERNEL_INLINE unsigned face_masks(const Convex& X, unsigned faces, const unsigned* out, const unsigned* skip, unsigned* cut) {
   unsigned alive = 0u;
   while (faces) {
     const int f = pop_lowest(faces);
-    const unsigned keep = ~skip[f];
+    const unsigned keep = skip ? ~skip[f] : ~0u;
     unsigned a = ~0u, o = 0u;
     for (int k = X.loop_start[f]; k < X.loop_start[f + 1]; ++k) {
       const unsigned m = out[X.loop[k]] & keep;
@@ -271,20 +272,22 @@ PCORE_FN void note_sep(int* sep, int code) {
 }
 
 // True when the plane of code has every vertex of the other body on or outside it (V = 0).
+// Leaves at the first vertex strictly inside (the usual answer for a touching pair: -0.1k Ir).
 PCORE_FN bool plane_separates(const Convex& A, const Convex& B, const Mat3& r, const Vec3& t, int code) {
-  bool any_in = false;
   if (code > 0) {
     const int g = code - 1;
     const Vec3 n = mat_mul(r, B.n[g]);
     const double d = B.d[g] + dot(n, t);
-    for (int i = 0; i < A.nv; ++i) any_in |= (plane_dist(n, d, A.v[i]) < 0.0);
+    for (int i = 0; i < A.nv; ++i)
+      if (plane_dist(n, d, A.v[i]) < 0.0) return false;
   } else {
     const int f = -code - 1;
     const Vec3 nf = mat_mul_t(r, A.n[f]);
     const double df = A.d[f] - dot(A.n[f], t);
-    for (int j = 0; j < B.nv; ++j) any_in |= (plane_dist(nf, df, B.v[j]) < 0.0);
+    for (int j = 0; j < B.nv; ++j)
+      if (plane_dist(nf, df, B.v[j]) < 0.0) return false;
   }
-  return !any_in;
+  return true;
 }
 
 // Steps 1-3 of the kernel (overlap_core), the cheap rejection:
@@ -421,9 +424,9 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   // B's face is skipped. Opposite orientation: touching face to face, V = 0. Skipped when no vertex is
   // near a plane (the common case).
   unsigned copl_a = 0u, skip_b = 0u;
-  unsigned skip_a[kMaxFaces], skip_none[kMaxFaces];
-  for (unsigned ma = cand_a; ma;) skip_a[pop_lowest(ma)] = 0u;
+  unsigned skip_a[kMaxFaces];  // read only when copl_a is set
   if (any_near) {
+    for (unsigned ma = cand_a; ma;) skip_a[pop_lowest(ma)] = 0u;
     if (!near_a_done) near_bits(A.v, A.nv, cand_b, P.nb, P.db, tau, P.near_a);
     near_bits(P.wb, B.nv, live_a, A.n, A.d, tau, P.near_b);
     unsigned near_fa[kMaxFaces], near_fb[kMaxFaces];
@@ -457,9 +460,8 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
     }
   }
   const unsigned faces_b = cand_b & ~skip_b;
-  for (unsigned m = faces_b; m;) skip_none[pop_lowest(m)] = 0u;
   const unsigned alive_a = (copl_a ? face_masks(A, cand_a, P.out_a, skip_a, cut_a) : alive0_a) & live_a;
-  const unsigned alive_b = face_masks(B, faces_b, P.out_b, skip_none, cut_b);
+  const unsigned alive_b = face_masks(B, faces_b, P.out_b, nullptr, cut_b);
   if (!alive_a && !alive_b) return;
 
   // 4e. Near-parallel live pairs (f, g), same orientation, not coplanar: the line f ∩ g is
@@ -509,24 +511,59 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   Vec3 buf[kMaxPoly], tmp[kMaxPoly];
   int npoly_a = 0;
 
-  for (unsigned m = alive_a; m;) {
-    const int f = pop_lowest(m);
-    int n;
-    const Vec3* poly = clip_face(A, f, A.v, cut_a[f], first_b, P.nb, P.db, P.dist_a, buf, tmp, n);
-    if (((par_a >> f) & 1u) && n >= 3) {  // 4e: keep dist_g - dist_f <= 0
-      const int g = partner_a[f];
-      poly = clip_more(poly, n, buf, tmp, P.nb[g] - A.n[f], P.db[g] - A.d[f]);
+  // 4d'. The symmetric restriction: A's faces are clipped only by the planes of alive_b (B's faces
+  // not entirely outside one plane of live_a, so every face of B that meets A). If A ∩ B is not
+  // empty, A ∩ B = A ∩ B' with B' the half-spaces of those faces (4b''s argument with the bodies
+  // swapped), so f ∩ B' = f ∩ B for every face f of A; the other planes of cut_a[f] mostly cut
+  // nothing (no-op clips). Without coplanar candidates only (any_near: the near bits would enter
+  // alive_b; the full masks are used). A ∩ B is shown not empty (up to rounding, which bounds what
+  // the dropped planes could add to a sliver of that width) by a vertex of A inside every candidate
+  // plane of B, or a clipped face that none of its dropped planes cut, or a point of a clipped face
+  // inside its dropped planes; else (A ∩ B empty, or not shown) the faces are clipped again with
+  // the full masks, as before.
+  const bool restrict_a = !any_near;
+  bool shown = false;  // A ∩ B not empty
+  if (restrict_a)
+    for (int i = 0; i < A.nv; ++i) shown |= P.out_a[i] == 0u;
+  for (int pass = restrict_a ? 0 : 1; pass < 2; ++pass) {
+    const unsigned keep_b = pass == 0 ? alive_b : ~0u;
+    for (unsigned m = alive_a; m;) {
+      const int f = pop_lowest(m);
+      int n;
+      const Vec3* poly = clip_face(A, f, A.v, cut_a[f] & keep_b, first_b, P.nb, P.db, P.dist_a, buf, tmp, n);
+      if (((par_a >> f) & 1u) && n >= 3) {  // 4e: keep dist_g - dist_f <= 0
+        const int g = partner_a[f];
+        poly = clip_more(poly, n, buf, tmp, P.nb[g] - A.n[f], P.db[g] - A.d[f]);
+      }
+      if (n < 3) continue;
+      if (!shown) {
+        const unsigned dropped = cut_a[f] & ~keep_b;
+        shown = !dropped;
+        for (int k = 0; k < n && !shown; ++k) {
+          bool in = true;
+          for (unsigned mg = dropped; mg && in;) {
+            const int g = pop_lowest(mg);
+            in = plane_dist(P.nb[g], P.db[g], poly[k]) <= 0.0;
+          }
+          shown = in;
+        }
+      }
+      ++npoly_a;
+      const Vec3 nf = A.n[f];
+      const PolyMoments pm = polygon_moments<kFull>(poly, n, nf);
+      volume_acc_add<kFull>(acc, pm, nf);
+      if (kFull && !((copl_a >> f) & 1u)) {
+        sa += nf * pm.area;
+        ma_sum += cross(polygon_first_moment(pm), nf);
+        scal += pm.area;
+      }
     }
-    if (n < 3) continue;
-    ++npoly_a;
-    const Vec3 nf = A.n[f];
-    const PolyMoments pm = polygon_moments<kFull>(poly, n, nf);
-    volume_acc_add<kFull>(acc, pm, nf);
-    if (kFull && !((copl_a >> f) & 1u)) {
-      sa += nf * pm.area;
-      ma_sum += cross(polygon_first_moment(pm), nf);
-      scal += pm.area;
-    }
+    if (shown || !npoly_a) break;  // nothing clipped: the full masks would clip nothing either
+    volume_acc_init(acc);  // not shown: again with the full masks
+    sa = {0.0, 0.0, 0.0};
+    ma_sum = {0.0, 0.0, 0.0};
+    scal = 0.0;
+    npoly_a = 0;
   }
   // No part of dA inside B: I has no boundary on dA, so I is empty or I = B. Unless B lies inside
   // every plane of A (no vertex strictly outside a candidate plane; the other planes have B's sphere

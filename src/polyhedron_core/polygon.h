@@ -31,15 +31,17 @@ PCORE_FN PCORE_KERNEL_INLINE Vec3 clip_edge_point(const Vec3& pa, double da, con
 // refactor of its steps 1-3, +3.6 % instructions per touching cube pair).
 PCORE_FN PCORE_KERNEL_INLINE int clip_polygon(const Vec3* in, int nin, Vec3* out, const Vec3& n, double d) {
   double dist[kMaxPoly];
-  bool any_out = false, any_in = false;
+  // Largest and smallest distance instead of two flag ORs (maxsd/minsd: 2 instructions a point, not 6).
+  // The ternaries keep a NaN distance out of both, as the flags did: any_out = (hi > 0), any_in = (lo <= 0).
+  double hi = -INFINITY, lo = INFINITY;
   for (int i = 0; i < nin; ++i) {
     const double s = plane_dist(n, d, in[i]);
     dist[i] = s;
-    any_out |= s > 0.0;
-    any_in |= s <= 0.0;
+    hi = s > hi ? s : hi;
+    lo = s < lo ? s : lo;
   }
-  if (!any_out) return -1;
-  if (!any_in) return 0;
+  if (!(hi > 0.0)) return -1;
+  if (!(lo <= 0.0)) return 0;
   int nout = 0;
   int ip = nin - 1;
   for (int i = 0; i < nin; ++i) {
