@@ -459,7 +459,13 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
       }
     }
   }
-  const unsigned faces_b = cand_b & ~skip_b;
+  // Without near vertices, a face of B whose plane has every vertex of A strictly inside (by more than
+  // tau) does not meet A: it need not be masked or clipped (its polygon would be empty). (The same test
+  // for A's faces removes too few to pay for itself.)
+  unsigned out_any_a = 0u;
+  if (!any_near)
+    for (int i = 0; i < A.nv; ++i) out_any_a |= P.out_a[i];
+  const unsigned faces_b = cand_b & ~skip_b & (any_near ? ~0u : out_any_a);
   const unsigned alive_a = (copl_a ? face_masks(A, cand_a, P.out_a, skip_a, cut_a) : alive0_a) & live_a;
   const unsigned alive_b = face_masks(B, faces_b, P.out_b, nullptr, cut_b);
   if (!alive_a && !alive_b) return;
