@@ -20,6 +20,7 @@ namespace pcore {
 constexpr int kMaxVerts = 32;   // vertices of one convex piece
 constexpr int kMaxFaces = 32;   // faces of one convex piece (<= 32: face sets are 32-bit masks)
 constexpr int kMaxLoop = 192;   // total face-loop indices of one convex piece
+constexpr int kMaxEdges = kMaxVerts + kMaxFaces - 2;  // edges of one convex piece (Euler: V - E + F = 2)
 constexpr int kMaxPieces = 8;   // convex pieces of a compound
 // Polygon buffer of the clipper: a face (<= kMaxVerts vertices) gains at most one vertex per plane.
 constexpr int kMaxPoly = kMaxVerts + kMaxFaces + 2;

@@ -232,6 +232,7 @@ inline Convex make_convex_raw(const std::vector<Vec3>& v, const FaceList& faces)
     c.d[f] = d / double(fl.size());
   }
   c.loop_start[c.nf] = k;
+  convex_build_edges(c);
   const MassProps mp = mass_properties(v, faces);
   c.volume = mp.volume;
   c.centroid = mp.centroid;

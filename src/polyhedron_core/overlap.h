@@ -349,12 +349,37 @@ PCORE_FN PCORE_KERNEL_INLINE bool prefilter_separates(const Convex& A, const Con
   return false;
 }
 
-// The kernel. kFull: everything of Contact; else only the volume (out.volume).
+// The Contact from the reductions over the boundary of I (out zero on entry; left so when V <= 0):
+// V = acc.v3 / 3, centroid from acc (guarded), S = (S_A - S_B) / 2, M_A, scalar area of dA ∩ B.
+template <bool kFull>
+PCORE_FN PCORE_KERNEL_INLINE void contact_from_boundary(const VolumeAcc& acc, double rs, const Vec3& sa, const Vec3& sb,
+                                                        const Vec3& ma, double scal, Contact& out) {
+  const double v = acc.v3 * (1.0 / 3.0);
+  if (!(v > 0.0)) return;
+  out.overlap = 1;
+  out.volume = v;
+  if (kFull) {
+    out.centroid = volume_acc_centroid(acc, v, 4.0 * rs);
+    out.area_vector = (sa - sb) * 0.5;
+    contact_finish_area(out);
+    out.moment_a = ma;
+    out.surface_area = scal;
+  }
+}
+
+}  // namespace detail
+}  // namespace pcore
+#include "polyhedron_core/overlap_edges.h"  // the edge kernel tried first (reads PairFrame, the helpers above)
+namespace pcore {
+namespace detail {
+
+// The kernel. kFull: everything of Contact; else only the volume (out.volume). kPath: OverlapPath.
 //  1-3. prefilter_separates (bounding spheres, planes against spheres, a support plane);
 //  4. coplanar pairs among candidates; classification tables of all vertices against the other body's
-//     candidate planes (a full support-plane test on the way); clipping of the faces that survive by
-//     the planes that cut them, most separating plane first; moments.
-template <bool kFull>
+//     candidate planes (a full support-plane test on the way); in general position the edge kernel
+//     (overlap_edges.h, 4d), else (or when it gives up) clipping of the faces that survive by the
+//     planes that cut them, most separating plane first; moments.
+template <bool kFull, int kPath = kPathEdgeFirst>
 PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, const Vec3& t, Contact& out,
                            int* sep = nullptr) {
   out = contact_zero();
@@ -498,6 +523,17 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
     cut_a[f] &= ~(1u << g);
     cut_b[g] &= ~(1u << f);
   }
+  // 4d. General position (no coplanarity candidate, no near-parallel pair): the edge kernel
+  // (overlap_edges.h); it gives up when its combinatorial check fails, and the clipping below runs.
+  CoreScratch scratch;
+  if (kPath != kPathClipOnly) {
+    if (!any_near && !npc && overlap_edges<kFull>(A, B, P, cand_a, live_a, alive_a, alive_b, rs, out, scratch.edge))
+      return;
+    if (kPath == kPathEdgeOnly) {
+      out.overlap = -1;
+      return;
+    }
+  }
   // clipping order (clip_by_mask): the most separating plane of the other body first, then index order
   const int first_b = gbest, first_a = fbest;
 
@@ -506,7 +542,8 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   volume_acc_init(acc);
   Vec3 sa = {0.0, 0.0, 0.0}, sb = {0.0, 0.0, 0.0}, ma_sum = {0.0, 0.0, 0.0};
   double scal = 0.0;
-  Vec3 buf[kMaxPoly], tmp[kMaxPoly];
+  Vec3* const buf = scratch.clip.buf;
+  Vec3* const tmp = scratch.clip.tmp;
   int npoly_a = 0;
 
   for (unsigned m = alive_a; m;) {
@@ -561,17 +598,7 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
     if (kFull) sb += ng * pm.area;
   }
 
-  const double v = acc.v3 * (1.0 / 3.0);
-  if (!(v > 0.0)) return;
-  out.overlap = 1;
-  out.volume = v;
-  if (kFull) {
-    out.centroid = volume_acc_centroid(acc, v, 4.0 * rs);
-    out.area_vector = (sa - sb) * 0.5;
-    contact_finish_area(out);
-    out.moment_a = ma_sum;
-    out.surface_area = scal;
-  }
+  contact_from_boundary<kFull>(acc, rs, sa, sb, ma_sum, scal, out);
 }
 
 }  // namespace detail

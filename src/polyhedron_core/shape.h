@@ -17,7 +17,33 @@ struct Convex {
   double volume;
   Vec3 centroid;  // the piece's own centroid in the body frame (0 for a single convex body)
   double radius;  // max |v| about the BODY origin
+  // Edges (derived from the loops by convex_build_edges): edge[e] = {i0, i1, the face whose loop runs
+  // i0 -> i1, the face running i1 -> i0}, i0 < i1. ne = 0: not built (the edge kernel is not used).
+  int ne;
+  unsigned char edge[kMaxEdges][4];
 };
+
+// Fills the edge table from the face loops; ne = 0 unless every edge has both faces (closed surface).
+PCORE_FN void convex_build_edges(Convex& c) {
+  c.ne = 0;
+  int ne = 0;
+  for (int f = 0; f < c.nf; ++f)
+    for (int k = c.loop_start[f]; k < c.loop_start[f + 1]; ++k) {
+      const int a = c.loop[k], b = c.loop[k + 1 < c.loop_start[f + 1] ? k + 1 : c.loop_start[f]];
+      if (a > b) continue;  // listed from the face running b -> a
+      int twin = -1;
+      for (int g = 0; g < c.nf && twin < 0; ++g)
+        for (int l = c.loop_start[g]; l < c.loop_start[g + 1]; ++l)
+          if (c.loop[l] == b && c.loop[l + 1 < c.loop_start[g + 1] ? l + 1 : c.loop_start[g]] == a) twin = g;
+      if (twin < 0 || a == b || ne == kMaxEdges) return;
+      c.edge[ne][0] = (unsigned char)a;
+      c.edge[ne][1] = (unsigned char)b;
+      c.edge[ne][2] = (unsigned char)f;
+      c.edge[ne][3] = (unsigned char)twin;
+      ++ne;
+    }
+  c.ne = ne;
+}
 
 enum ShapeKind { SHAPE_CONVEX = 0, SHAPE_COMPOUND = 1, SHAPE_SPHERE = 2 };
 
