@@ -18,3 +18,9 @@ add_executable(count_narrow_phase count_narrow_phase.cpp)
 target_link_libraries(count_narrow_phase PRIVATE polyhedron_core)
 target_include_directories(count_narrow_phase PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(count_narrow_phase PRIVATE -O3)
+
+# A/B check of a kernel change (bit hash and differential dump over the bed poses); see results/README.md.
+add_executable(hash_narrow_phase hash_narrow_phase.cpp)
+target_link_libraries(hash_narrow_phase PRIVATE polyhedron_core)
+target_include_directories(hash_narrow_phase PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(hash_narrow_phase PRIVATE -O3)
