@@ -109,6 +109,11 @@ PairPolyhedronVolume::~PairPolyhedronVolume()
 }
 
 // Motion of bodies a (A, the lower tag) and b at poses pa, pb for the contact law.
+double PairPolyhedronVolume::aref_of(int t, int u) const
+{
+  return type_aref[t * (atom->ntypes + 1) + u];
+}
+
 pcore::LawBodies PairPolyhedronVolume::make_bodies(int a, int b, const pcore::Pose &pa,
                                                    const pcore::Pose &pb) const
 {
@@ -416,10 +421,9 @@ void PairPolyhedronVolume::init_style()
     pmax = MAX(pmax, npieces_of(t));
   }
   // once per type pair, not per contact (the /kk style copies this table to the device)
-  ntab = nt + 1;
-  type_aref.assign(ntab * ntab, 0.0);
+  type_aref.assign((nt + 1) * (nt + 1), 0.0);
   for (int t = 1; t <= nt; t++)
-    for (int u = 1; u <= nt; u++) type_aref[t * ntab + u] = std::cbrt(type_volume[t] * type_volume[u]);
+    for (int u = 1; u <= nt; u++) type_aref[t * (nt + 1) + u] = std::cbrt(type_volume[t] * type_volume[u]);
   for (int t = 1; t <= nt; t++)
     for (int u = t; u <= nt; u++) {
       const pcore::Shape *s = avec->shapes.shape_of_type(t), *w = avec->shapes.shape_of_type(u);

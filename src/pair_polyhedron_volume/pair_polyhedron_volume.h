@@ -71,9 +71,8 @@ class PairPolyhedronVolume : public Pair {
   class AtomVecPolyhedron *avec;
   std::vector<double> inertia;         // [3*type + k] principal moments of an atom of that type
   std::vector<double> type_volume;     // [type] shape volume
-  std::vector<double> type_aref;       // [t * ntab + u] A_ref = (V_t V_u)^(1/3) of the law
-  int ntab = 0;                        // ntypes + 1
-  double aref_of(int t, int u) const { return type_aref[t * ntab + u]; }
+  std::vector<double> type_aref;       // [t * (ntypes + 1) + u] A_ref = (V_t V_u)^(1/3) of the law
+  double aref_of(int t, int u) const;
   std::vector<polyhedron::ContactRecord> records;
   polyhedron::ContactList contacts;
 

@@ -719,24 +719,18 @@ PCORE_FN bool axis_separates(const Convex& A, const Convex& B, const Mat3& r, co
   return amax + margin < bmin + dot(axis, t);
 }
 
-// Searches the edge x edge axes (each edge once, from the face loops) for a strictly separating one,
-// oriented from A to B; returns the zero vector when none separates. Cost ~ E_A E_B (N_A + N_B): only
-// on a cache miss.
+// Searches the edge x edge axes (each edge once: the edge tables, convex_build_edges) for a strictly
+// separating one, oriented from A to B; returns the zero vector when none separates (or a body has no
+// edge table: the cache then keeps no axis). Cost ~ E_A E_B (N_A + N_B): only on a cache miss.
 PCORE_FN Vec3 find_edge_axis(const Convex& A, const Convex& B, const Mat3& r, const Vec3& t) {
-  for (int f = 0; f < A.nf; ++f)
-    for (int k = A.loop_start[f]; k < A.loop_start[f + 1]; ++k) {
-      const int i0 = A.loop[k], i1 = A.loop[k + 1 < A.loop_start[f + 1] ? k + 1 : A.loop_start[f]];
-      if (i0 > i1) continue;
-      const Vec3 ea = A.v[i1] - A.v[i0];
-      for (int g = 0; g < B.nf; ++g)
-        for (int l = B.loop_start[g]; l < B.loop_start[g + 1]; ++l) {
-          const int j0 = B.loop[l], j1 = B.loop[l + 1 < B.loop_start[g + 1] ? l + 1 : B.loop_start[g]];
-          if (j0 > j1) continue;
-          Vec3 ax = cross(ea, mat_mul(r, B.v[j1] - B.v[j0]));
-          if (dot(ax, t) < 0.0) ax = -ax;
-          if (axis_separates(A, B, r, t, ax)) return ax;
-        }
+  for (int e = 0; e < A.ne; ++e) {
+    const Vec3 ea = A.v[A.edge[e][1]] - A.v[A.edge[e][0]];
+    for (int h = 0; h < B.ne; ++h) {
+      Vec3 ax = cross(ea, mat_mul(r, B.v[B.edge[h][1]] - B.v[B.edge[h][0]]));
+      if (dot(ax, t) < 0.0) ax = -ax;
+      if (axis_separates(A, B, r, t, ax)) return ax;
     }
+  }
   return {0.0, 0.0, 0.0};
 }
 

@@ -23,18 +23,23 @@ struct Convex {
   unsigned char edge[kMaxEdges][4];
 };
 
+// The vertex after loop entry k of face f (cyclic).
+PCORE_FN int loop_next(const Convex& c, int f, int k) {
+  return c.loop[k + 1 < c.loop_start[f + 1] ? k + 1 : c.loop_start[f]];
+}
+
 // Fills the edge table from the face loops; ne = 0 unless every edge has both faces (closed surface).
 PCORE_FN void convex_build_edges(Convex& c) {
   c.ne = 0;
   int ne = 0;
   for (int f = 0; f < c.nf; ++f)
     for (int k = c.loop_start[f]; k < c.loop_start[f + 1]; ++k) {
-      const int a = c.loop[k], b = c.loop[k + 1 < c.loop_start[f + 1] ? k + 1 : c.loop_start[f]];
+      const int a = c.loop[k], b = loop_next(c, f, k);
       if (a > b) continue;  // listed from the face running b -> a
       int twin = -1;
       for (int g = 0; g < c.nf && twin < 0; ++g)
         for (int l = c.loop_start[g]; l < c.loop_start[g + 1]; ++l)
-          if (c.loop[l] == b && c.loop[l + 1 < c.loop_start[g + 1] ? l + 1 : c.loop_start[g]] == a) twin = g;
+          if (c.loop[l] == b && loop_next(c, g, l) == a) twin = g;
       if (twin < 0 || a == b || ne == kMaxEdges) return;
       c.edge[ne][0] = (unsigned char)a;
       c.edge[ne][1] = (unsigned char)b;
