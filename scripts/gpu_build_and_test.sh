@@ -91,7 +91,9 @@ if [[ $rc -eq 0 ]]; then
   # no venv there: the regression/python/long cases are for the CPU machines (the mpi cases are
   # registered only with POLYHEDRON_GPU_MPI=on)
   # CTEST_REGEX: only the tests matching it (e.g. the ones a change touched), instead of CTEST_LABELS
+  # CTEST_EXCLUDE: a regex of tests left out (e.g. long decks whose code a change did not touch)
   sel=(-L "${CTEST_LABELS:-kokkos|lammps}"); [[ -n "${CTEST_REGEX:-}" ]] && sel=(-R "$CTEST_REGEX")
+  [[ -n "${CTEST_EXCLUDE:-}" ]] && sel+=(-E "$CTEST_EXCLUDE")
   (cd "$REPO/build/polyhedron" && ctest -j 12 "${sel[@]}" -LE "long|regression|python" --timeout 300 \
      --output-on-failure 2>&1) | tee "$LOGS/ctest-kokkos.txt" || rc=1
   grep -q "100% tests passed" "$LOGS/ctest-kokkos.txt" || rc=1

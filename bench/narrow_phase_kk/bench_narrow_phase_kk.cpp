@@ -8,6 +8,9 @@
 //   pieces1 the same with PieceContact pc[1] (the pair style's variant when every shape is convex);
 //           pairs of single-piece shapes (convex, sphere)
 //   convex  pcore::overlap_convex on piece 0 (what overlap_shape calls for convex x convex); convex pairs
+//   edges   pcore::overlap_convex_edge_only on piece 0: the edge kernel without the clipper compiled in
+//           (fewer registers and stack); a pair it cannot take (not in general position) is deferred,
+//           V = -1, counted in the 'deferred' column (a second pass would run overlap_convex on those)
 // Output per pair: V, centroid (3), area vector S (3) = 7 doubles.
 // Pose sets per shape pair (bench/narrow_phase/poses.h, make_bed_poses):
 //   touching  frac_neighbours 0 (seed as bench_narrow_phase: its first pairs are these)
@@ -63,9 +66,9 @@ struct PosePair {
   Pose a, b;
 };
 
-enum KernelKind { KERNEL_PIECES = 0, KERNEL_PIECES1 = 1, KERNEL_CONVEX = 2 };
+enum KernelKind { KERNEL_PIECES = 0, KERNEL_PIECES1 = 1, KERNEL_CONVEX = 2, KERNEL_EDGES = 3 };
 const char* kernel_name(int k) {
-  return k == KERNEL_PIECES ? "pieces" : k == KERNEL_PIECES1 ? "pieces1" : "convex";
+  return k == KERNEL_PIECES ? "pieces" : k == KERNEL_PIECES1 ? "pieces1" : k == KERNEL_CONVEX ? "convex" : "edges";
 }
 
 template <class MemSpace, int K>
@@ -85,8 +88,11 @@ struct NarrowPhase {
       PieceContact pc[maxpc];
       const int n = overlap_pieces(A, p.a, B, p.b, pc, maxpc);
       c = contact_sum(pc, n);
-    } else {
+    } else if constexpr (K == KERNEL_CONVEX) {
       c = overlap_convex(A.piece[0], p.a, B.piece[0], p.b);
+    } else {
+      c = overlap_convex_edge_only(A.piece[0], p.a, B.piece[0], p.b);
+      if (c.overlap < 0) c.volume = -1.0;  // deferred
     }
     out(i, 0) = c.volume;
     out(i, 1) = c.centroid.x;
@@ -197,6 +203,7 @@ struct Row {
   MeanSd dev_pps, host_ns, host_wall_ns;
   double max_rel_v = 0.0, max_rel_s = 0.0, max_dc_rel = 0.0;
   long mismatches = 0;
+  long deferred = 0;  // edges kernel: poses left to the second pass (V = -1)
 };
 
 template <int K>
@@ -243,7 +250,10 @@ void run_kernel(Row& row, const Args& args, const Kokkos::View<Shape*, DevMem>& 
   // agreement: every device row against the host row of the same pose
   auto m_out = Kokkos::create_mirror_view_and_copy(HostMem(), d_out);
   long touching = 0;
-  for (int u = 0; u < U; ++u) touching += h_out(u, 0) > 0.0;
+  for (int u = 0; u < U; ++u) {
+    touching += h_out(u, 0) > 0.0;
+    row.deferred += h_out(u, 0) < 0.0;
+  }
   row.touching = double(touching) / double(U);
   auto rel = [](double d, double h) {
     const double s = std::max(std::fabs(d), std::fabs(h));
@@ -345,8 +355,8 @@ int main(int argc, char** argv) {
         }
         Kokkos::View<PosePair*, DevMem> d_poses("d_poses", size_t(U));
         Kokkos::deep_copy(d_poses, h_poses);
-        for (int kern = KERNEL_PIECES; kern <= KERNEL_CONVEX; ++kern) {
-          if (kern == KERNEL_CONVEX && !convex) continue;
+        for (int kern = KERNEL_PIECES; kern <= KERNEL_EDGES; ++kern) {
+          if ((kern == KERNEL_CONVEX || kern == KERNEL_EDGES) && !convex) continue;
           if (kern == KERNEL_PIECES1 && !single) continue;
           Row row;
           row.a = ab.first;
@@ -360,14 +370,16 @@ int main(int argc, char** argv) {
             run_kernel<KERNEL_PIECES>(row, args, d_shapes, h_shapes_own, d_poses, h_poses, L);
           else if (kern == KERNEL_PIECES1)
             run_kernel<KERNEL_PIECES1>(row, args, d_shapes, h_shapes_own, d_poses, h_poses, L);
-          else
+          else if (kern == KERNEL_CONVEX)
             run_kernel<KERNEL_CONVEX>(row, args, d_shapes, h_shapes_own, d_poses, h_poses, L);
+          else
+            run_kernel<KERNEL_EDGES>(row, args, d_shapes, h_shapes_own, d_poses, h_poses, L);
           std::printf("%-9s x %-9s %-8s %-7s touching %.3f  device %9.4g pairs/s (sd %.2g)  host %7.1f ns/pair "
-                      "(sd %.1f)  x%.0f  max rel dV %.1e dS %.1e  mismatches %ld  (poses %.1f s)\n",
+                      "(sd %.1f)  x%.0f  max rel dV %.1e dS %.1e  mismatches %ld  deferred %ld  (poses %.1f s)\n",
                       row.a.c_str(), row.b.c_str(), row.set.c_str(), row.kernel.c_str(), row.touching,
                       row.dev_pps.mean, row.dev_pps.sd, row.host_ns.mean, row.host_ns.sd,
                       row.dev_pps.mean * row.host_ns.mean * 1e-9, row.max_rel_v, row.max_rel_s, row.mismatches,
-                      tgen);
+                      row.deferred, tgen);
           std::fflush(stdout);
           rows.push_back(row);
         }
@@ -378,23 +390,23 @@ int main(int argc, char** argv) {
     csv << "shape_a,shape_b,set,kernel,unique_poses,device_pairs,generated_touching_share,touching_share,"
            "device_pairs_per_s_mean,device_pairs_per_s_sd,host_ns_per_pair_mean,host_ns_per_pair_sd,"
            "host_wall_ns_per_pair_mean,host_wall_ns_per_pair_sd,device_vs_one_core,max_rel_diff_volume,"
-           "max_rel_diff_area_vector,max_diff_centroid_over_L,contact_mismatches\n";
+           "max_rel_diff_area_vector,max_diff_centroid_over_L,contact_mismatches,deferred\n";
     md << "| A x B | set | touching | kernel | device pairs/s (sd) | host ns/pair (sd) | device / 1 core | "
-          "max rel diff V | max rel diff S | mismatches |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|\n";
+          "max rel diff V | max rel diff S | mismatches | deferred |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
       char line[1024];
       const double speed = r.dev_pps.mean * r.host_ns.mean * 1e-9;
       std::snprintf(line, sizeof line,
-                    "%s,%s,%s,%s,%d,%d,%.4f,%.4f,%.6g,%.3g,%.2f,%.2f,%.2f,%.2f,%.1f,%.3e,%.3e,%.3e,%ld\n",
+                    "%s,%s,%s,%s,%d,%d,%.4f,%.4f,%.6g,%.3g,%.2f,%.2f,%.2f,%.2f,%.1f,%.3e,%.3e,%.3e,%ld,%ld\n",
                     r.a.c_str(), r.b.c_str(), r.set.c_str(), r.kernel.c_str(), r.unique, r.pairs, r.gen_touching,
                     r.touching, r.dev_pps.mean, r.dev_pps.sd, r.host_ns.mean, r.host_ns.sd, r.host_wall_ns.mean,
-                    r.host_wall_ns.sd, speed, r.max_rel_v, r.max_rel_s, r.max_dc_rel, r.mismatches);
+                    r.host_wall_ns.sd, speed, r.max_rel_v, r.max_rel_s, r.max_dc_rel, r.mismatches, r.deferred);
       csv << line;
       std::snprintf(line, sizeof line,
-                    "| %s x %s | %s | %.3f | %s | %.3g (%.1g) | %.0f (%.0f) | %.0f | %.1e | %.1e | %ld |\n",
+                    "| %s x %s | %s | %.3f | %s | %.3g (%.1g) | %.0f (%.0f) | %.0f | %.1e | %.1e | %ld | %ld |\n",
                     r.a.c_str(), r.b.c_str(), r.set.c_str(), r.touching, r.kernel.c_str(), r.dev_pps.mean,
-                    r.dev_pps.sd, r.host_ns.mean, r.host_ns.sd, speed, r.max_rel_v, r.max_rel_s, r.mismatches);
+                    r.dev_pps.sd, r.host_ns.mean, r.host_ns.sd, speed, r.max_rel_v, r.max_rel_s, r.mismatches, r.deferred);
       md << line;
     }
     const std::string base = args.out + "/narrow_phase_kk";
@@ -408,7 +420,8 @@ int main(int argc, char** argv) {
         << "on " << host << " over the " << U << " poses, thread CPU time, mean (sd) of " << args.host_repeats
         << " passes. Kernels: `pieces` = pcore::overlap_pieces + contact_sum (the entry point of pair "
         << "polyhedron/volume/kk, PieceContact[64] on the stack), `pieces1` = the same with PieceContact[1] "
-        << "(single-piece pairs), `convex` = pcore::overlap_convex (convex pairs). "
+        << "(single-piece pairs), `convex` = pcore::overlap_convex (convex pairs), `edges` = "
+        << "pcore::overlap_convex_edge_only (the edge kernel alone; 'deferred' = poses it leaves to a second pass). "
         << "Output per pair: V, centroid, area vector (7 doubles to a View). Sets: touching (all generated as "
         << "touching), mix (neighbour fraction " << args.frac << " of non-touching neighbours inside the bounding "
         << "spheres), rejected (all neighbours). 'touching' = measured share with V > 0. Max rel diff: over all "

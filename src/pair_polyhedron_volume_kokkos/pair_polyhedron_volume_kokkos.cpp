@@ -90,7 +90,9 @@ KOKKOS_INLINE_FUNCTION int PairPolyhedronVolumeKernel<DeviceType>::screen(const 
 
 /* ----------------------------------------------------------------------
    kernel 3 (one thread per candidate pair): what the CPU style's inner loop does for one neighbour,
-   history in body-A orientation (see the header), f/torque by atomic adds.
+   history in body-A orientation (see the header), f/torque by atomic adds. pair() = the geometry
+   (overlap_pieces_cached) then apply() (the law and everything after it); the split kernels of the
+   convex path run the two halves as separate launches: geometry_pass() and law_pass().
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
@@ -98,16 +100,85 @@ template <int MAXPC>
 KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const int c, EV_FLOAT &ev) const
 {
   const PairSlot ps = slot_of(c);
-  const int i = ps.i, jj = ps.jj, j = ps.j, a = ps.a, b = ps.b, base = ps.base;
-  const bool swap = ps.swap;
-  if (record) rec(c, 2) = 0.0;    // V = 0 marks "no contact" for the host copy
-
-  const pcore::Pose pa = pose_of(a), pb = pose_of(b);
+  if (record) rec(rec_base + c, 2) = 0.0;    // V = 0 marks "no contact" for the host copy
+  const pcore::Pose pa = pose_of(ps.a), pb = pose_of(ps.b);
   pcore::PieceContact pc[MAXPC];
   pcore::SeparationCache sc[MAXPC];
   load_caches(ps, sc);
-  const int npc = pcore::overlap_pieces_cached(shape_of(a), pa, shape_of(b), pb, pc, MAXPC, sc, P);
+  const int npc = pcore::overlap_pieces_cached(shape_of(ps.a), pa, shape_of(ps.b), pb, pc, MAXPC, sc, P);
   if (update_history) store_caches(ps, sc);
+  apply(c, ps, pa, pb, pc, npc, ev);
+}
+
+/* ----------------------------------------------------------------------
+   split kernel 3a (convex shapes): the geometry alone, with the core's edge kernel alone (no clipper
+   compiled into this kernel: fewer registers and less local memory than the fused kernel's 255 and
+   ~9.6 KB). The contact goes to geom(c); a pair not in general position is marked in defer(c) with
+   nothing written (the fused kernel runs on it afterwards, from the same history).
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::geometry_pass(const int c) const
+{
+  const PairSlot ps = slot_of(c);
+  pcore::PieceContact pc[1];
+  pcore::SeparationCache sc[1];
+  load_caches(ps, sc);
+  const int npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeOnly>(shape_of(ps.a), pose_of(ps.a),
+                                                                              shape_of(ps.b), pose_of(ps.b), pc, 1,
+                                                                              sc, P);
+  defer(c) = npc < 0;
+  if (npc < 0) return;
+  if (update_history) store_caches(ps, sc);
+  const pcore::Contact &ct = pc[0].c;
+  geom(c, 0) = npc;
+  if (npc == 0) return;
+  geom(c, 1) = ct.volume;
+  geom(c, 2) = ct.centroid.x, geom(c, 3) = ct.centroid.y, geom(c, 4) = ct.centroid.z;
+  geom(c, 5) = ct.area_vector.x, geom(c, 6) = ct.area_vector.y, geom(c, 7) = ct.area_vector.z;
+  geom(c, 8) = ct.contact_area;
+  geom(c, 9) = ct.normal.x, geom(c, 10) = ct.normal.y, geom(c, 11) = ct.normal.z;
+  geom(c, 12) = ct.moment_a.x, geom(c, 13) = ct.moment_a.y, geom(c, 14) = ct.moment_a.z;
+  geom(c, 15) = ct.surface_area;
+}
+
+// split kernel 3b: apply() on the contact of geometry_pass() (deferred pairs: only their "no contact" row)
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::law_pass(const int c, EV_FLOAT &ev) const
+{
+  if (record) rec(rec_base + c, 2) = 0.0;
+  if (defer(c)) return;
+  const PairSlot ps = slot_of(c);
+  pcore::PieceContact pc[1];
+  const int npc = int(geom(c, 0));
+  if (npc) {
+    pcore::Contact &ct = pc[0].c;
+    pc[0].k = pc[0].l = 0;
+    ct.overlap = 1;
+    ct.volume = geom(c, 1);
+    ct.centroid = pcore::Vec3{geom(c, 2), geom(c, 3), geom(c, 4)};
+    ct.area_vector = pcore::Vec3{geom(c, 5), geom(c, 6), geom(c, 7)};
+    ct.contact_area = geom(c, 8);
+    ct.normal = pcore::Vec3{geom(c, 9), geom(c, 10), geom(c, 11)};
+    ct.moment_a = pcore::Vec3{geom(c, 12), geom(c, 13), geom(c, 14)};
+    ct.surface_area = geom(c, 15);
+  }
+  apply(c, ps, pose_of(ps.a), pose_of(ps.b), pc, npc, ev);
+}
+
+/* ----------------------------------------------------------------------
+   the law and everything after the geometry, for pair c (slot ps) with npc piece contacts pc
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::apply(const int c, const PairSlot &ps,
+                                                                        const pcore::Pose &pa, const pcore::Pose &pb,
+                                                                        const pcore::PieceContact *pc, const int npc,
+                                                                        EV_FLOAT &ev) const
+{
+  const int i = ps.i, jj = ps.jj, j = ps.j, a = ps.a, b = ps.b, base = ps.base;
+  const bool swap = ps.swap;
+  const int row = rec_base + c;
   if (npc == 0) {
     touch(i, jj) = 0;
     if (update_history)    // the law's history only: the caches stay
@@ -203,20 +274,20 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const i
     const pcore::Vec3 nab = pcore::pair_sum_normal(sum);
     const pcore::Vec3 nrm = swap ? nab * -1.0 : nab;
     const pcore::Vec3 dc = pcore::pair_sum_centroid(sum) + (pa.x - pcore::Vec3{x(i, 0), x(i, 1), x(i, 2)});
-    rec(c, 0) = i;
-    rec(c, 1) = j;
-    rec(c, 2) = sum.volume;
-    rec(c, 3) = sum.area;
-    rec(c, 4) = sum.surface_area;
-    rec(c, 5) = nrm.x;
-    rec(c, 6) = nrm.y;
-    rec(c, 7) = nrm.z;
-    rec(c, 8) = dc.x;
-    rec(c, 9) = dc.y;
-    rec(c, 10) = dc.z;
-    rec(c, 11) = fj.x;
-    rec(c, 12) = fj.y;
-    rec(c, 13) = fj.z;
+    rec(row, 0) = i;
+    rec(row, 1) = j;
+    rec(row, 2) = sum.volume;
+    rec(row, 3) = sum.area;
+    rec(row, 4) = sum.surface_area;
+    rec(row, 5) = nrm.x;
+    rec(row, 6) = nrm.y;
+    rec(row, 7) = nrm.z;
+    rec(row, 8) = dc.x;
+    rec(row, 9) = dc.y;
+    rec(row, 10) = dc.z;
+    rec(row, 11) = fj.x;
+    rec(row, 12) = fj.y;
+    rec(row, 13) = fj.z;
   }
 }
 
@@ -234,6 +305,11 @@ PairPolyhedronVolumeKokkos<DeviceType>::PairPolyhedronVolumeKokkos(LAMMPS *lmp) 
   // A/B switch of the screening pass (bench/bed_gpu): results are the same either way
   const char *sw = getenv("POLYHEDRON_KK_SCREEN");
   screen_on = !(sw && sw[0] == '0');
+  // A/B switch of the split pair kernel (edge pass, then the full kernel over the pairs it defers):
+  // results are the same either way
+  // (1, the default: geometry kernel capped at 128 registers; 2: no cap; 3: 170; 0: the fused kernel)
+  const char *sp = getenv("POLYHEDRON_KK_SPLIT");
+  split_on = (sp && sp[0] >= '0' && sp[0] <= '3') ? sp[0] - '0' : 1;
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
   execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
@@ -440,7 +516,7 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
       Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType>(0, ncand), scr);
     }
     int nclip = 0;
-    PairPolyhedronVolumeScan<DeviceType, true> cmp;
+    PairPolyhedronVolumeScan<DeviceType, 1> cmp;
     cmp.k = k;
     Kokkos::parallel_scan(Kokkos::RangePolicy<DeviceType>(0, ncand), cmp, nclip);
     k.cand = d_clip;
@@ -450,10 +526,57 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
     d_rec = Kokkos::View<double **, Kokkos::LayoutRight, DeviceType>("polyhedron/volume/kk:rec",
                                                                      ncand + ncand / 4 + 16, kPPVRecord);
   k.rec = d_rec;
+  k.rec_base = 0;
 
-  // kernel 3: the pairs
+  // kernel 3: the pairs. Convex shapes (default): split into the geometry kernel (the core's edge kernel
+  // alone, no clipper, law or atomics in it: fewer registers, more resident warps) and the law kernel,
+  // then the fused kernel over the few pairs the geometry kernel defers (not in general position),
+  // compacted; their records follow the others. Compounds: the fused kernel.
   EV_FLOAT ev;
-  if (ncand > 0 && npiece_max == 1 && launch_bounded)
+  int nrec = ncand;
+  if (ncand > 0 && split_on && npiece_max == 1 && !launch_bounded) {
+    if ((int) d_defer.extent(0) < ncand) {
+      const int n = ncand + ncand / 4 + 16;
+      d_defer = Kokkos::View<int *, DeviceType>("polyhedron/volume/kk:defer", n);
+      d_deferred = Kokkos::View<int *[2], DeviceType>("polyhedron/volume/kk:deferred", n);
+      d_geom = Kokkos::View<double *[kPPVGeom], DeviceType>("polyhedron/volume/kk:geom", n);
+    }
+    k.defer = d_defer;
+    k.deferred = d_deferred;
+    k.geom = d_geom;
+    // register cap of the geometry kernel (nvcc takes ~255 without one): split_on 1 = at most 128
+    // (LaunchBounds<128, 4>), 3 = 170 (<128, 3>), 2 = none
+    if (split_on == 2)
+      Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeom>(0, ncand), k);
+    else if (split_on == 3)
+      Kokkos::parallel_for(
+          Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeom, Kokkos::LaunchBounds<128, 3>>(0, ncand), k);
+    else
+      Kokkos::parallel_for(
+          Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeom, Kokkos::LaunchBounds<128, 4>>(0, ncand), k);
+    Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagConvexLaw>(0, ncand), k, ev);
+    int ndefer = 0;
+    PairPolyhedronVolumeScan<DeviceType, 2> cmp;
+    cmp.k = k;
+    Kokkos::parallel_scan(Kokkos::RangePolicy<DeviceType>(0, ncand), cmp, ndefer);
+    if (ndefer > 0) {
+      nrec = ncand + ndefer;
+      if (want_records && (int) d_rec.extent(0) < nrec) {    // grow, keeping the rows written so far
+        Kokkos::View<double **, Kokkos::LayoutRight, DeviceType> grown("polyhedron/volume/kk:rec",
+                                                                       nrec + nrec / 4 + 16, kPPVRecord);
+        Kokkos::deep_copy(Kokkos::subview(grown, std::make_pair(0, ncand), Kokkos::ALL()),
+                          Kokkos::subview(d_rec, std::make_pair(0, ncand), Kokkos::ALL()));
+        d_rec = grown;
+      }
+      K k2 = k;
+      k2.cand = d_deferred;
+      k2.rec = d_rec;
+      k2.rec_base = ncand;
+      EV_FLOAT ev2;
+      Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagConvex>(0, ndefer), k2, ev2);
+      ev += ev2;
+    }
+  } else if (ncand > 0 && npiece_max == 1 && launch_bounded)
     Kokkos::parallel_reduce(
         Kokkos::RangePolicy<DeviceType, typename K::TagConvex, Kokkos::LaunchBounds<128, 4>>(0, ncand), k, ev);
   else if (ncand > 0 && npiece_max == 1)
@@ -479,7 +602,7 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
 
   // the host contact list is made from these records when a consumer asks (extract)
   rec_step = want_records ? update->ntimestep : -1;
-  rec_n = want_records ? ncand : 0;
+  rec_n = want_records ? nrec : 0;
   rec_newton = force->newton_pair;
   contacts.step = -1;
   contacts.n = 0;

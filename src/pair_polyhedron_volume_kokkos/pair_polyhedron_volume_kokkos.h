@@ -53,6 +53,9 @@ template <class DeviceType> class FixNeighHistoryPolyhedronKokkos;
 
 // Doubles per contact record on the device: i, j, V, A_c, S_area, normal(3), dc(3), force(3)
 constexpr int kPPVRecord = 14;
+// Doubles per pair between the split kernels: npc (0/1), V, centroid(3), S(3), A_c, normal(3), M_A(3),
+// scalar area
+constexpr int kPPVGeom = 16;
 
 // Device data of one compute() (a plain functor: no LAMMPS object is copied to the device).
 template <class DeviceType> struct PairPolyhedronVolumeKernel {
@@ -74,6 +77,9 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   Kokkos::View<int *[2], DeviceType> cand;                  // (i, jj) of the candidate pairs
   Kokkos::View<int *[2], DeviceType> clip;                  // the candidates the screen passes on
   Kokkos::View<int *, DeviceType> keep;                     // [cand]: 1 = passed on by the screen
+  Kokkos::View<int *, DeviceType> defer;                    // [pair]: 1 = left by the edge pass (split)
+  Kokkos::View<int *[2], DeviceType> deferred;              // (i, jj) of those, for the full pass
+  Kokkos::View<double *[kPPVGeom], DeviceType> geom;        // [pair]: npc, then the Contact (split)
   Kokkos::View<const pcore::Shape *, DeviceType> shape;    // the atom style's table
   Kokkos::View<const int *, DeviceType> type_shape;
   Kokkos::View<const pcore::LawParams **, DeviceType> law;  // [itype][jtype]
@@ -85,6 +91,7 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
 
   int P, dnum, nlocal, newton_pair, update_history, record, eflag_global, vflag_global, eflag_atom,
       vflag_atom;
+  int rec_base;    // row of rec for pair 0 of this launch (the full pass of the split writes after the edge pass)
   double dt_law;
 
   // scan over ilist: bounding-sphere candidates, compacted; rejected neighbours lose their history
@@ -102,16 +109,38 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
     }
     offset++;
   }
+  KOKKOS_INLINE_FUNCTION void compact_deferred(const int c, int &offset, const bool final) const
+  {
+    if (!defer(c)) return;
+    if (final) {
+      deferred(offset, 0) = cand(c, 0);
+      deferred(offset, 1) = cand(c, 1);
+    }
+    offset++;
+  }
   // one candidate pair; MAXPC = room for piece-pair contacts (1 when every shape is convex: the
   // kernel's local-memory stack shrinks by the 63 unused PieceContact entries, ~9.6 KB per thread)
   template <int MAXPC> KOKKOS_INLINE_FUNCTION void pair(const int c, EV_FLOAT &ev) const;
+  // the split convex path: geometry_pass() (the core's edge kernel alone: a kernel without the clipper,
+  // the law or the atomics, so far fewer registers) writes the contact to geom; law_pass() applies the
+  // law to it; a pair geometry_pass() cannot take (not in general position) is marked in defer and runs
+  // through pair<1> afterwards. Same results as pair<1> on every pair.
+  KOKKOS_INLINE_FUNCTION void geometry_pass(const int c) const;
+  KOKKOS_INLINE_FUNCTION void law_pass(const int c, EV_FLOAT &ev) const;
+  struct PairSlot;
+  KOKKOS_INLINE_FUNCTION void apply(const int c, const PairSlot &ps, const pcore::Pose &pa, const pcore::Pose &pb,
+                                    const pcore::PieceContact *pc, const int npc, EV_FLOAT &ev) const;
   struct TagConvex {};
   struct TagPieces {};
+  struct TagConvexGeom {};
+  struct TagConvexLaw {};
   KOKKOS_INLINE_FUNCTION void operator()(TagConvex, const int c, EV_FLOAT &ev) const { pair<1>(c, ev); }
   KOKKOS_INLINE_FUNCTION void operator()(TagPieces, const int c, EV_FLOAT &ev) const
   {
     pair<pcore::kMaxPieces * pcore::kMaxPieces>(c, ev);
   }
+  KOKKOS_INLINE_FUNCTION void operator()(TagConvexGeom, const int c) const { geometry_pass(c); }
+  KOKKOS_INLINE_FUNCTION void operator()(TagConvexLaw, const int c, EV_FLOAT &ev) const { law_pass(c, ev); }
 
   // candidate c: list atom i, its neighbour slot jj and atom j; bodies a (lower tag) and b; the
   // history slot's start (base) and its separation caches' (cbase: after the law part, A, B orientation)
@@ -163,15 +192,17 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   }
 };
 
-// the two scans as functors (parallel_scan takes the functor's value_type: an int here): kernel 1
-// over ilist (candidates), or the compaction of the screen's survivors over the candidates
-template <class DeviceType, bool kCompact = false> struct PairPolyhedronVolumeScan {
+// the scans as functors (parallel_scan takes the functor's value_type: an int here): kernel 1 over
+// ilist (candidates, kMode 0), the compaction of the screen's survivors over the candidates (1), or of
+// the pairs the split's edge pass deferred (2)
+template <class DeviceType, int kMode = 0> struct PairPolyhedronVolumeScan {
   typedef DeviceType device_type;
   typedef int value_type;
   PairPolyhedronVolumeKernel<DeviceType> k;
   KOKKOS_INLINE_FUNCTION void operator()(const int n, int &offset, const bool final) const
   {
-    if (kCompact) k.compact(n, offset, final);
+    if (kMode == 1) k.compact(n, offset, final);
+    else if (kMode == 2) k.compact_deferred(n, offset, final);
     else k.candidates(n, offset, final);
   }
 };
@@ -211,12 +242,15 @@ template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhe
   int params_dirty;
   int launch_bounded;    // POLYHEDRON_KK_LAUNCH_BOUNDS=1: the register-capped convex kernel
   int screen_on;         // the screening pass before the pair kernel (POLYHEDRON_KK_SCREEN=0: off)
+  int split_on;          // the split convex kernels (POLYHEDRON_KK_SPLIT=0: the fused pair kernel)
 
   Kokkos::View<pcore::LawParams **, DeviceType> d_law;
   Kokkos::View<double **, DeviceType> d_aref;
   Kokkos::View<double *[3], DeviceType> d_inertia;
   Kokkos::View<int *[2], DeviceType> d_cand, d_clip;
-  Kokkos::View<int *, DeviceType> d_keep;
+  Kokkos::View<int *, DeviceType> d_keep, d_defer;
+  Kokkos::View<int *[2], DeviceType> d_deferred;
+  Kokkos::View<double *[kPPVGeom], DeviceType> d_geom;
   Kokkos::View<double **, Kokkos::LayoutRight, DeviceType> d_rec;
   DAT::tdual_efloat_1d k_eatom;
   DAT::tdual_virial_array k_vatom;

@@ -36,6 +36,10 @@ PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, c
 // cache (optional): a SeparationCache per piece pair, cache[k * stride + l] (k of A, l of B; zero-
 // initialised for a new neighbour pair): the same entries, but a persistent neighbour pair that was
 // separated by a plane or an edge x edge axis costs one support test per piece pair. Spheres ignore it.
+// kPath = detail::kPathEdgeOnly: the edge kernel alone (no clipper compiled in); returns -1 when a piece
+// pair is not in general position for it (out and cache then hold partial results: discard them and
+// run the default path on the same inputs).
+template <int kPath = detail::kPathEdgeFirst>
 PCORE_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out,
                                    int max_out, SeparationCache* cache, int stride) {
   if (!supported_pair(A.kind, B.kind) || max_out <= 0) return 0;
@@ -55,8 +59,9 @@ PCORE_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& 
   for (int k = 0; k < A.npieces; ++k)
     for (int l = 0; l < B.npieces; ++l) {
       Contact c;
-      if (cache) detail::overlap_core_cached(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l]);
-      else detail::overlap_core<true>(A.piece[k], B.piece[l], r, x, c);
+      if (cache) detail::overlap_core_cached<kPath>(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l]);
+      else detail::overlap_core<true, kPath>(A.piece[k], B.piece[l], r, x, c);
+      if (kPath == detail::kPathEdgeOnly && c.overlap < 0) return -1;
       if (!c.overlap) continue;
       if (n < max_out) {
         out[n].k = k;

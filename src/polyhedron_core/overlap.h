@@ -672,6 +672,20 @@ PCORE_FN Contact overlap_convex(const Convex& A, const Pose& pa, const Convex& B
   return contact_rotate(c, ra);
 }
 
+// overlap_convex without the clipper compiled in (GPU: fewer registers and less stack for the common
+// path): the result of overlap_convex, or overlap = -1 when the pair is not in general position for the
+// edge kernel (a coplanarity candidate, a near-parallel live pair, an inconsistent crossing); such a
+// pair must go through overlap_convex (a second pass over the deferred pairs).
+PCORE_FN Contact overlap_convex_edge_only(const Convex& A, const Pose& pa, const Convex& B, const Pose& pb) {
+  Mat3 ra, r;
+  Vec3 x;
+  detail::frame_of_a_m(pa, pb, ra, r, x);
+  Contact c;
+  detail::overlap_core<true, detail::kPathEdgeOnly>(A, B, r, x, c);
+  if (c.overlap <= 0) return c;
+  return contact_rotate(c, ra);
+}
+
 PCORE_FN double overlap_volume_convex(const Convex& A, const Pose& pa, const Convex& B, const Pose& pb) {
   Quat q;
   Vec3 x;
@@ -750,13 +764,15 @@ PCORE_FN bool cache_separates(const Convex& A, const Convex& B, const Mat3& r, c
 // full kernel, which records its separating plane; when it finds V = 0 without one, an edge x edge axis
 // is searched and kept (not when the bounding spheres are apart: the kernel's first test rejects such
 // a pair anyway, and a compound's piece pairs are often so). out is in A's frame (as overlap_core's).
+// kPath: overlap_core's (kPathEdgeOnly: out.overlap = -1 for a pair left to the default path).
+template <int kPath = kPathEdgeFirst>
 PCORE_FN void overlap_core_cached(const Convex& A, const Convex& B, const Mat3& r, const Vec3& x, Contact& out,
                                   SeparationCache& cache) {
   if (cache_separates(A, B, r, x, cache)) {
     out = contact_zero();
     return;
   }
-  overlap_core<true>(A, B, r, x, out, &cache.plane);
+  overlap_core<true, kPath>(A, B, r, x, out, &cache.plane);
   cache.axis = {0.0, 0.0, 0.0};
   const double rs = A.radius + B.radius;
   if (!out.overlap && cache.plane == 0 && dot(x, x) <= rs * rs) cache.axis = find_edge_axis(A, B, r, x);

@@ -27,7 +27,8 @@ namespace pcore {
 namespace detail {
 
 // Which path overlap_core takes: the edge kernel with the clipper as fallback (the default), the
-// clipper alone, or (tests only) the edge kernel alone: out.overlap = -1 where it would fall back.
+// clipper alone, or the edge kernel alone: out.overlap = -1 where it would fall back
+// (overlap_convex_edge_only: a first pass without the clipper compiled in; tests).
 enum OverlapPath : int { kPathEdgeFirst = 0, kPathClipOnly = 1, kPathEdgeOnly = 2 };
 
 // Boundary sums of one face F of I, fanned from a point c of F (the first one met, so that the cross

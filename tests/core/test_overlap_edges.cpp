@@ -209,3 +209,57 @@ TEST(OverlapEdges, HardCasesMatchClipper) {
   print("hard cases", st);
   expect_close(st);
 }
+
+// The entry points of the split GPU pair kernel: overlap_convex_edge_only (world frame) and
+// overlap_pieces_cached<kPathEdgeOnly> give the default path's result bit for bit, caches included,
+// or -1 (deferred) where the default path would clip; aligned coplanar cubes are deferred.
+TEST(OverlapEdges, EdgeOnlyEntryPointsMatchDefaultOrDefer) {
+  const std::vector<std::string> names = {"cube", "sphenome", "hexp", "crossp"};
+  long taken = 0, deferred = 0;
+  for (size_t ia = 0; ia < names.size(); ++ia)
+    for (size_t ib = ia; ib < names.size(); ++ib) {
+      const Shape A = make_builtin(names[ia], 0.125), B = make_builtin(names[ib], 0.125);
+      for (const double frac : {0.0, 0.5})
+        for (const auto& p : pcore_bench::make_bed_poses(A, B, 300, 99 + ia * 7 + ib, frac)) {
+          if (A.npieces == 1 && B.npieces == 1) {
+            const Contact e = overlap_convex_edge_only(A.piece[0], p.a, B.piece[0], p.b);
+            const Contact d = overlap_convex(A.piece[0], p.a, B.piece[0], p.b);
+            if (e.overlap >= 0) {
+              EXPECT_EQ(e.overlap, d.overlap);
+              EXPECT_EQ(e.volume, d.volume);
+              EXPECT_EQ(vdiff(e.area_vector, d.area_vector), 0.0);
+              EXPECT_EQ(vdiff(e.centroid, d.centroid), 0.0);
+              EXPECT_EQ(vdiff(e.moment_a, d.moment_a), 0.0);
+            }
+          }
+          constexpr int kP = kMaxPieces * kMaxPieces;
+          SeparationCache ce[kP] = {}, cd[kP] = {};
+          PieceContact pe[kP], pd[kP];
+          const int ne = overlap_pieces_cached<detail::kPathEdgeOnly>(A, p.a, B, p.b, pe, kP, ce, kMaxPieces);
+          const int nd = overlap_pieces_cached(A, p.a, B, p.b, pd, kP, cd, kMaxPieces);
+          if (ne < 0) {
+            ++deferred;
+            continue;
+          }
+          ++taken;
+          ASSERT_EQ(ne, nd);
+          for (int m = 0; m < nd; ++m) {
+            EXPECT_EQ(pe[m].k, pd[m].k);
+            EXPECT_EQ(pe[m].l, pd[m].l);
+            EXPECT_EQ(pe[m].c.volume, pd[m].c.volume);
+            EXPECT_EQ(vdiff(pe[m].c.area_vector, pd[m].c.area_vector), 0.0);
+          }
+          for (int m = 0; m < kP; ++m) {
+            EXPECT_EQ(ce[m].plane, cd[m].plane);
+            EXPECT_EQ(vdiff(ce[m].axis, cd[m].axis), 0.0);
+          }
+        }
+    }
+  std::printf("edge-only entry points: %ld pairs taken, %ld deferred\n", taken, deferred);
+  EXPECT_GT(taken, 1000);
+  // aligned cubes with coplanar sides: not in general position, deferred
+  const Shape c = make_builtin("cube", 0.125);
+  const double a = std::cbrt(0.125);
+  EXPECT_LT(overlap_convex_edge_only(c.piece[0], pose({0, 0, 0}), c.piece[0], pose({0.9 * a, 0, 0})).overlap, 0);
+  EXPECT_EQ(overlap_convex(c.piece[0], pose({0, 0, 0}), c.piece[0], pose({0.9 * a, 0, 0})).overlap, 1);
+}
