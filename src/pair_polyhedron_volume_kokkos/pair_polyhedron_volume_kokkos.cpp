@@ -307,9 +307,10 @@ PairPolyhedronVolumeKokkos<DeviceType>::PairPolyhedronVolumeKokkos(LAMMPS *lmp) 
   screen_on = !(sw && sw[0] == '0');
   // A/B switch of the split pair kernel (edge pass, then the full kernel over the pairs it defers):
   // results are the same either way
-  // (1, the default: geometry kernel capped at 128 registers; 2: no cap; 3: 170; 0: the fused kernel)
+  // (0, the default: the fused kernel; 1: geometry kernel capped at 128 registers; 2: no cap; 3: 170).
+  // The default stays fused until the split is measured faster on a GPU (docs/dev/kokkos.md).
   const char *sp = getenv("POLYHEDRON_KK_SPLIT");
-  split_on = (sp && sp[0] >= '0' && sp[0] <= '3') ? sp[0] - '0' : 1;
+  split_on = (sp && sp[0] >= '0' && sp[0] <= '3') ? sp[0] - '0' : 0;
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
   execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
@@ -528,7 +529,7 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
   k.rec = d_rec;
   k.rec_base = 0;
 
-  // kernel 3: the pairs. Convex shapes (default): split into the geometry kernel (the core's edge kernel
+  // kernel 3: the pairs. Convex shapes with split_on: split into the geometry kernel (the core's edge kernel
   // alone, no clipper, law or atomics in it: fewer registers, more resident warps) and the law kernel,
   // then the fused kernel over the few pairs the geometry kernel defers (not in general position),
   // compacted; their records follow the others. Compounds: the fused kernel.

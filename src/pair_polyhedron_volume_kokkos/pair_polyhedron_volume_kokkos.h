@@ -242,7 +242,7 @@ template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhe
   int params_dirty;
   int launch_bounded;    // POLYHEDRON_KK_LAUNCH_BOUNDS=1: the register-capped convex kernel
   int screen_on;         // the screening pass before the pair kernel (POLYHEDRON_KK_SCREEN=0: off)
-  int split_on;          // the split convex kernels (POLYHEDRON_KK_SPLIT=0: the fused pair kernel)
+  int split_on;          // the split convex kernels (POLYHEDRON_KK_SPLIT=1..3; 0, the default: fused)
 
   Kokkos::View<pcore::LawParams **, DeviceType> d_law;
   Kokkos::View<double **, DeviceType> d_aref;

@@ -148,6 +148,9 @@ if(LAMMPS_KOKKOS_CUDA)
 else()
   set(KK_DECK_ARGS -k on t 1 -sf kk -pk kokkos neigh half newton off)
 endif()
+# The convex pair kernel variant of pair polyhedron/volume/kk that the default does not run
+# (POLYHEDRON_KK_SPLIT; docs/dev/kokkos.md): the *_other_kernel tests run it on the same decks.
+set(POLYHEDRON_KK_SPLIT_OTHER 1)
 
 # One file per style or topic (pair.cmake, wall.cmake, heat.cmake, ...): deck_test() calls for its decks.
 file(GLOB _topic_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)

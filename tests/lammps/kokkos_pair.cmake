@@ -34,6 +34,21 @@ foreach(c bed compound box heat)
   set_tests_properties(lammps.kokkos_pair_${c}_kk PROPERTIES FIXTURES_REQUIRED kokkos_pair_${c})
 endforeach()
 
+# the convex pair kernel's other variant (POLYHEDRON_KK_SPLIT: 0 = the fused kernel, else the split
+# geometry/law kernels with the fused one on the deferred pairs; see docs/dev/kokkos.md) on the same
+# references: both paths agree with the CPU style. The default is tested above.
+foreach(c bed box heat)
+  set(_n 14)
+  if(c STREQUAL "heat")
+    set(_n 18)
+  endif()
+  deck_test(lammps.kokkos_pair_${c}_kk_other_kernel LABELS kokkos ARGS
+    --count "${_n}:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED}
+    -- ${KK_ARGS} newton off -in ${KK_DECK} ${VARS} -var case ${c} -var mode compare)
+  set_tests_properties(lammps.kokkos_pair_${c}_kk_other_kernel PROPERTIES FIXTURES_REQUIRED kokkos_pair_${c}
+    ENVIRONMENT "${LMP_ENV};POLYHEDRON_KK_SPLIT=${POLYHEDRON_KK_SPLIT_OTHER}")
+endforeach()
+
 # newton_pair on: agrees without friction (no history); with friction the /kk style refuses it
 deck_test(lammps.kokkos_pair_newton_on_cpu LABELS kokkos ARGS --expect "^KKPAIR_REF_WRITTEN bed$"
   -- -in ${KK_DECK} ${VARS} -var case bed -var mode write -var newton on -var mu 0)
@@ -53,6 +68,14 @@ deck_test(lammps.kokkos_pair_restitution_face LABELS kokkos ARGS
   --expect "RESTITUTION_OK" --expect "DURATION_OK" --reject "_BAD"
   --expect "pair polyhedron/volume/kk, perpetual"
   -- ${KK_ARGS1} newton off -in ${DECKS}/pair_restitution_face.in ${VARS})
+# the same with the other convex kernel variant: with the split kernels every pair of this aligned
+# face-on impact is deferred (coplanar faces) to the fused kernel (665 of 665 candidate pairs)
+deck_test(lammps.kokkos_pair_restitution_face_other_kernel LABELS kokkos ARGS
+  --expect "RESTITUTION_OK" --expect "DURATION_OK" --reject "_BAD"
+  --expect "pair polyhedron/volume/kk, perpetual"
+  -- ${KK_ARGS1} newton off -in ${DECKS}/pair_restitution_face.in ${VARS})
+set_tests_properties(lammps.kokkos_pair_restitution_face_other_kernel PROPERTIES
+  ENVIRONMENT "${LMP_ENV};POLYHEDRON_KK_SPLIT=${POLYHEDRON_KK_SPLIT_OTHER}")
 
 # restart through the /kk styles: the pair_restart deck (crossp + cubes, history in the restart file);
 # the continued and the restarted run must agree (bitwise on the host backends; 1e-10 on CUDA, where
