@@ -42,7 +42,8 @@ case "${1:-}" in
     for t in new base; do echo "== $t"; grep -E "^\|" "$LOGS/$t/narrow_phase_kk/narrow_phase_kk.md" 2>/dev/null | grep -E "convex|---|A x B"; done ;;
   bed)
     shape=$2 nx=$3 nz=$4 settle=$5 measure=$6 r=${RADIUS[$2]}
-    [[ -f "$AB_BUILD/plugin/polyhedronplugin.so" ]] || { echo "ab bed: no baseline plugin (run 'build' first)"; exit 1; }
+    [[ " ${AB_VARIANTS:-new base} " != *" base "* || -f "$AB_BUILD/plugin/polyhedronplugin.so" ]] ||
+      { echo "ab bed: no baseline plugin (run 'build' first)"; exit 1; }
     rst="$LOGS/$shape-$nx-$nz.restart" kept="$REPO/build/gpu-restarts/$shape-$nx-$nz.restart"
     if [[ ${RESUME:-0} == 1 && -f "$kept" ]]; then
       cp "$kept" "$rst"; echo "ab $shape: bed from $kept"
@@ -57,14 +58,15 @@ case "${1:-}" in
     for ((rep = 1; rep <= ${AB_REPS:-3}; rep++)); do
       for t in "${variants[@]}"; do
         b="$REPO/build/polyhedron" e=(); [[ $t == base ]] && b="$AB_BUILD"; [[ $t == *=* ]] && e=("$t")
+        # (log names without '=': the device tool does not return such files)
         env "${e[@]}" POLYHEDRON_BUILD_DIR="$b" "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
-          -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/$shape-$t-$rep.txt" 2>&1
-        rate "measure $shape $t" "$LOGS/$shape-$t-$rep.txt"
+          -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/$shape-${t//=/-}-$rep.txt" 2>&1
+        rate "measure $shape $t" "$LOGS/$shape-${t//=/-}-$rep.txt"
       done
     done
     for t in "${variants[@]}"; do
-      grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/$shape-$t-${AB_REPS:-3}.txt" | sed "s/^/measure $shape $t: /"
-      grep -h -E "^BED_STATE" "$LOGS/$shape-$t-${AB_REPS:-3}.txt" | sed "s/^/measure $shape $t: /"
+      grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/$shape-${t//=/-}-${AB_REPS:-3}.txt" | sed "s/^/measure $shape $t: /"
+      grep -h -E "^BED_STATE" "$LOGS/$shape-${t//=/-}-${AB_REPS:-3}.txt" | sed "s/^/measure $shape $t: /"
     done
     [[ ${KEEP:-0} == 1 ]] && mkdir -p "$(dirname "$kept")" && cp "$rst" "$kept"
     rm -f "$rst" ;;
