@@ -61,8 +61,29 @@ PCORE_FN int pop_lowest(unsigned& m) {
   return b;
 }
 
+// 1 + the index of the highest set bit of m (0 for m = 0).
+PCORE_FN int bit_span(unsigned m) {
+  if (!m) return 0;
+#if defined(__CUDA_ARCH__)
+  return 32 - __clz(m);
+#elif defined(__GNUC__)
+  return 32 - __builtin_clz(m);
+#else
+  int n = 0;
+  while (m) {
+    m >>= 1;
+    ++n;
+  }
+  return n;
+#endif
+}
+
 // B moved into A's frame, with the classification tables. Lives on the stack of one kernel call;
 // only the entries of candidate faces/planes are written and read.
+// Doubles of one body's distance table (PairFrame): one row of the padded (even) vertex count per
+// plane index up to the highest classified one (every built-in pair fits: 18 x 14 at most).
+constexpr int kDistTab = 256;
+
 struct PairFrame {
   Vec3 wb[kMaxVerts];   // B's vertices in A's frame
   Vec3 nb[kMaxFaces];   // B's normals in A's frame
@@ -71,8 +92,14 @@ struct PairFrame {
   unsigned near_a[kMaxVerts];  // bit g: |dist| <= tau
   unsigned out_b[kMaxVerts];   // bit f: B's vertex j strictly outside A's plane f
   unsigned near_b[kMaxVerts];
-  double dist_a[kMaxVerts];  // A's vertices against B's plane first_b (the first clip of A's faces)
-  double dist_b[kMaxVerts];  // B's vertices against A's plane first_a
+  // Signed distances kept by classify (the first clip of every face and the edge kernel read them
+  // instead of recomputing them: the same bits): A's vertices against B's plane g at dtab_a[g * sa + i]
+  // (sa = A's padded vertex count), B's against A's plane f at dtab_b[f * sb + j]. When the rows do
+  // not fit (kDistTab), stride 0 and only the row of the most separating plane (first_b, first_a) is
+  // kept, at offset 0; the edge kernel then recomputes the distances.
+  double dtab_a[kDistTab];
+  double dtab_b[kDistTab];
+  int stride_a, stride_b;
 };
 
 // Cheap rejection only (no tables kept): bounding spheres, every plane against the other's bounding
@@ -147,7 +174,7 @@ PCORE_FN PCORE_KERNEL_INLINE int clip_face_first(const Convex& X, int f, const V
 }
 
 // Face f of X (vertex positions verts) clipped by the planes of mask (order of clip_by_mask); n = the
-// count left. The first plane reads the distances kept by classify (dist[g * kMaxVerts + vertex]).
+// count left. The first plane reads the distances kept by classify (dist[vertex]: its row of the table).
 PCORE_FN PCORE_KERNEL_INLINE const Vec3* clip_face(const Convex& X, int f, const Vec3* verts, unsigned mask, int first,
                                                    const Vec3* pn, const double* pd, const double* dist, Vec3* buf,
                                                    Vec3* tmp, int& n) {
@@ -173,8 +200,10 @@ PCORE_FN const Vec3* clip_more(const Vec3* poly, int& n, Vec3* buf, Vec3* tmp, c
 }
 
 // Classifies points p[0..np) against the planes in mask: out[i] bit g = strictly outside plane g; the
-// signed distances are kept in dist[g * kMaxVerts + i] (the first clip of every face reads them instead
-// of recomputing them: the same bits); any_near |= some |dist| <= tau (no coplanar face is possible
+// signed distances are kept in tab[g * st + i] with *stride = st = the padded count when the rows of
+// every plane index up to the highest one in mask fit kDistTab, else st = 0 and only plane keep's row
+// is kept, at tab[i] (tab null: none kept). The first clip of every face and the edge kernel read them
+// instead of recomputing them: the same bits. any_near |= some |dist| <= tau (no coplanar face is possible
 // otherwise; the per-vertex near bits are then built from dist, see near_bits). Returns a plane with
 // no point strictly inside (separating or touching support plane), or -1. Structure of arrays so that
 // the inner loop vectorises; the distance is plane_dist's expression term by term (same bits without
@@ -183,7 +212,8 @@ PCORE_FN const Vec3* clip_more(const Vec3* poly, int& n, Vec3* buf, Vec3* tmp, c
 // xn/xd (pn/pd unused), so that a pair separated by the first plane tested pays for one transform only.
 template <bool kXform = false>
 PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, const Vec3* pn, const double* pd,
-                                          double tau, unsigned* out, int keep, double* row, int& any_near, int first = -1,
+                                          double tau, unsigned* out, int keep, double* tab, int* stride, int& any_near,
+                                          int first = -1,
                                           const Convex* X = nullptr, const Mat3* r = nullptr,
                                           const Vec3* t = nullptr, Vec3* xn = nullptr, double* xd = nullptr) {
   // 64-bit lanes throughout (masks, flags) and an even count (the last point repeated), so that the
@@ -205,6 +235,10 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
   }
   unsigned long long nr = 0u;
   double scratch[kMaxVerts];
+  // rows g * st of tab when every plane up to the highest one fits, else only plane keep's, at 0
+  const int nrows = bit_span(mask | (first >= 0 ? 1u << first : 0u));
+  const int st = (tab && nrows * npp <= kDistTab) ? npp : 0;
+  if (stride) *stride = st;
   // plane first (a member of mask, or -1) is tested first: the likeliest separating plane
   if (first >= 0) mask &= ~(1u << first);
   for (int g = first; g >= 0 || mask; g = -1) {
@@ -216,7 +250,7 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
     const Vec3& n = kXform ? xn[g] : pn[g];
     const double nx = n.x, ny = n.y, nz = n.z, d = kXform ? xd[g] : pd[g];
     const unsigned long long bit = 1ull << g;
-    double* dg = g == keep ? row : scratch;
+    double* dg = st ? tab + g * st : g == keep ? tab : scratch;
     unsigned long long any_in = 0u;
     for (int i = 0; i < npp; ++i) {
       const double s = nx * px[i] + ny * py[i] + nz * pz[i] - d;
@@ -400,7 +434,7 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   // |dist| <= tau (coplanarity candidates); near_b / near_a: their OR per body.
   const double tau = 64.0 * kUnit * rs;
   int any_near = 0;
-  const int gsep = classify<true>(A.v, A.nv, cand_b, nullptr, nullptr, tau, P.out_a, gbest, P.dist_a, any_near,
+  const int gsep = classify<true>(A.v, A.nv, cand_b, nullptr, nullptr, tau, P.out_a, gbest, P.dtab_a, &P.stride_a, any_near,
                                   ((cand_b >> gbest) & 1u) ? gbest : -1, &B, &r, &t, P.nb, P.db);
   if (gsep >= 0) return note_sep(sep, gsep + 1);
 
@@ -441,7 +475,7 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
     if (!al) live_a |= 1u << f;
   }
   for (int j = 0; j < B.nv; ++j) P.wb[j] = body_to_a_m(B.v[j], r, t);
-  const int fsep = classify(P.wb, B.nv, live_a, A.n, A.d, tau, P.out_b, fbest, P.dist_b, any_near);
+  const int fsep = classify(P.wb, B.nv, live_a, A.n, A.d, tau, P.out_b, fbest, P.dtab_b, &P.stride_b, any_near);
   if (fsep >= 0) return note_sep(sep, -(fsep + 1));
 
   // 4c. coplanar pairs (f, g): one face within tau of the other's plane (near bits of all its
@@ -544,6 +578,9 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   }
   // clipping order (clip_by_mask): the most separating plane of the other body first, then index order
   const int first_b = gbest, first_a = fbest;
+  // their rows of the distance tables (read only when the plane is in the clipping mask: classified)
+  const double* const dist_first_b = P.dtab_a + (((cand_b >> first_b) & 1u) ? first_b * P.stride_a : 0);
+  const double* const dist_first_a = P.dtab_b + (((live_a >> first_a) & 1u) ? first_a * P.stride_b : 0);
 
   // 4c. clipping and moments.
   VolumeAcc acc;
@@ -573,7 +610,7 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
     for (unsigned m = alive_a; m;) {
       const int f = pop_lowest(m);
       int n;
-      const Vec3* poly = clip_face(A, f, A.v, cut_a[f] & keep_b, first_b, P.nb, P.db, P.dist_a, buf, tmp, n);
+      const Vec3* poly = clip_face(A, f, A.v, cut_a[f] & keep_b, first_b, P.nb, P.db, dist_first_b, buf, tmp, n);
       if (((par_a >> f) & 1u) && n >= 3) {  // 4e: keep dist_g - dist_f <= 0
         const int g = partner_a[f];
         poly = clip_more(poly, n, buf, tmp, P.nb[g] - A.n[f], P.db[g] - A.d[f]);
@@ -620,7 +657,7 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
     if (rest) {
       unsigned out2[kMaxVerts];
       int nr2 = 0;
-      const int fsep2 = classify(P.wb, B.nv, rest, A.n, A.d, tau, out2, -1, nullptr, nr2);
+      const int fsep2 = classify(P.wb, B.nv, rest, A.n, A.d, tau, out2, -1, nullptr, nullptr, nr2);
       if (fsep2 >= 0) return note_sep(sep, -(fsep2 + 1));
       for (int j = 0; j < B.nv; ++j) any_out |= out2[j];
       if (any_out) return;
@@ -629,7 +666,7 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   for (unsigned m = alive_b; m;) {
     const int g = pop_lowest(m);
     int n;
-    const Vec3* poly = clip_face(B, g, P.wb, cut_b[g], first_a, A.n, A.d, P.dist_b, buf, tmp, n);
+    const Vec3* poly = clip_face(B, g, P.wb, cut_b[g], first_a, A.n, A.d, dist_first_a, buf, tmp, n);
     if (((par_b >> g) & 1u) && n >= 3) {  // 4e: the complement, dist_f - dist_g <= 0
       const int f = partner_b[g];
       poly = clip_more(poly, n, buf, tmp, A.n[f] - P.nb[g], A.d[f] - P.db[g]);

@@ -123,15 +123,17 @@ PCORE_FN PCORE_KERNEL_INLINE bool edge_key_point(EdgeState& st, int f, int g, bo
 }
 
 // The edges of body X (vertices verts, normals xn, outside bits outx against the other body's planes
-// pn/pd, all in A's frame), clipped by the other body (Cyrus-Beck from the bits; distances recomputed
-// with plane_dist, the classification's expression, so their signs are the table's). Each piece adds
+// pn/pd, all in A's frame), clipped by the other body (Cyrus-Beck from the bits; the distances from
+// classify's table dtab (row g at g * stride), or, stride 0, recomputed with plane_dist, the
+// classification's expression, so their signs are the table's). Each piece adds
 // to its two faces; its crossing points go to the keys of both faces. kIsA: X is A (keys (F, plane)),
 // else B (keys (plane, F)). faces: X's faces whose sums are set up; other_faces: the same for the
 // other body. Returns kEdgeOk, kEdgeGiveUp or kEdgeEmpty (V = 0 shown).
 template <bool kFull, bool kIsA>
 PCORE_FN PCORE_KERNEL_INLINE int edge_pieces(const Convex& X, unsigned faces, unsigned other_faces, const Vec3* verts,
                                               const Vec3* xn, const unsigned* outx, const Vec3* pn, const double* pd,
-                                              const Vec3* na, const Vec3* nb, EdgeState& st) {
+                                              const double* dtab, int stride, const Vec3* na, const Vec3* nb,
+                                              EdgeState& st) {
   for (int e = 0; e < X.ne; ++e) {
     const int i0 = X.edge[e][0], i1 = X.edge[e][1];
     const unsigned o0 = outx[i0], o1 = outx[i1];
@@ -142,7 +144,9 @@ PCORE_FN PCORE_KERNEL_INLINE int edge_pieces(const Convex& X, unsigned faces, un
       double t0 = 0.0, t1 = 1.0, d00 = 0.0, d01 = 0.0, d10 = 0.0, d11 = 0.0;
       for (unsigned m = o0; m;) {  // i0 outside, i1 inside: entering
         const int g = pop_lowest(m);
-        const double d0 = plane_dist(pn[g], pd[g], verts[i0]), d1 = plane_dist(pn[g], pd[g], verts[i1]);
+        const double* dg = dtab + g * stride;
+        const double d0 = stride ? dg[i0] : plane_dist(pn[g], pd[g], verts[i0]);
+        const double d1 = stride ? dg[i1] : plane_dist(pn[g], pd[g], verts[i1]);
         const double t = d0 / (d0 - d1);
         if (t > t0) {
           t0 = t;
@@ -153,7 +157,9 @@ PCORE_FN PCORE_KERNEL_INLINE int edge_pieces(const Convex& X, unsigned faces, un
       }
       for (unsigned m = o1; m;) {  // exiting
         const int g = pop_lowest(m);
-        const double d0 = plane_dist(pn[g], pd[g], verts[i0]), d1 = plane_dist(pn[g], pd[g], verts[i1]);
+        const double* dg = dtab + g * stride;
+        const double d0 = stride ? dg[i0] : plane_dist(pn[g], pd[g], verts[i0]);
+        const double d1 = stride ? dg[i1] : plane_dist(pn[g], pd[g], verts[i1]);
         const double t = d0 / (d0 - d1);
         if (t < t1) {
           t1 = t;
@@ -238,9 +244,9 @@ PCORE_FN bool overlap_edges(const Convex& A, const Convex& B, const PairFrame& P
   for (unsigned m = alive_a; m; ++nface) st.slot_a[pop_lowest(m)] = (unsigned char)nface;
   for (unsigned m = alive_b; m; ++nface) st.slot_b[pop_lowest(m)] = (unsigned char)nface;
   if (nface > kEdgeFaceMax) return false;
-  int status = edge_pieces<kFull, true>(A, alive_a, alive_b, A.v, A.n, P.out_a, P.nb, P.db, A.n, P.nb, st);
+  int status = edge_pieces<kFull, true>(A, alive_a, alive_b, A.v, A.n, P.out_a, P.nb, P.db, P.dtab_a, P.stride_a, A.n, P.nb, st);
   if (status == kEdgeOk)
-    status = edge_pieces<kFull, false>(B, alive_b, alive_a, P.wb, P.nb, P.out_b, A.n, A.d, A.n, P.nb, st);
+    status = edge_pieces<kFull, false>(B, alive_b, alive_a, P.wb, P.nb, P.out_b, A.n, A.d, P.dtab_b, P.stride_b, A.n, P.nb, st);
   if (status == kEdgeEmpty) {
     out = contact_zero();
     return true;
