@@ -205,8 +205,9 @@ PCORE_FN const Vec3* clip_more(const Vec3* poly, int& n, Vec3* buf, Vec3* tmp, c
 // is kept, at tab[i] (tab null: none kept). The first clip of every face and the edge kernel read them
 // instead of recomputing them: the same bits. any_near |= some |dist| <= tau (no coplanar face is possible
 // otherwise; the per-vertex near bits are then built from dist, see near_bits). Returns a plane with
-// no point strictly inside (separating or touching support plane), or -1. Structure of arrays so that
-// the inner loop vectorises; the distance is plane_dist's expression term by term (same bits without
+// no point strictly inside (separating or touching support plane), or -1: the first one in the order
+// tested (first, then index order), the planes after first being tested two at a time, in one pass
+// over the points. Structure of arrays so that the inner loop vectorises; the distance is plane_dist's expression term by term (same bits without
 // FMA contraction).
 // kXform: the planes are X's (B's) planes, moved into A's frame here by (r, t), plane by plane, into
 // xn/xd (pn/pd unused), so that a pair separated by the first plane tested pays for one transform only.
@@ -239,10 +240,13 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
   const int nrows = bit_span(mask | (first >= 0 ? 1u << first : 0u));
   const int st = (tab && nrows * npp <= kDistTab) ? npp : 0;
   if (stride) *stride = st;
-  // plane first (a member of mask, or -1) is tested first: the likeliest separating plane
+  // plane first (a member of mask, or -1) is tested first, alone: the likeliest separating plane;
+  // the others two at a time (one pass over the points for both), the lower index tested first
   if (first >= 0) mask &= ~(1u << first);
+  double scratch2[kMaxVerts];
   for (int g = first; g >= 0 || mask; g = -1) {
     if (g < 0) g = pop_lowest(mask);
+    const int h = (g != first && mask) ? pop_lowest(mask) : -1;
     if (kXform) {
       xn[g] = mat_mul(*r, X->n[g]);
       xd[g] = X->d[g] + dot(xn[g], *t);
@@ -252,14 +256,38 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
     const unsigned long long bit = 1ull << g;
     double* dg = st ? tab + g * st : g == keep ? tab : scratch;
     unsigned long long any_in = 0u;
+    if (h < 0) {
+      for (int i = 0; i < npp; ++i) {
+        const double s = nx * px[i] + ny * py[i] + nz * pz[i] - d;
+        dg[i] = s;
+        o64[i] |= (s > 0.0 ? ~0ull : 0ull) & bit;
+        nr |= std::fabs(s) <= tau ? ~0ull : 0ull;
+        any_in |= s < 0.0 ? ~0ull : 0ull;
+      }
+      if (!any_in) return g;
+      continue;
+    }
+    if (kXform) {
+      xn[h] = mat_mul(*r, X->n[h]);
+      xd[h] = X->d[h] + dot(xn[h], *t);
+    }
+    const Vec3& m = kXform ? xn[h] : pn[h];
+    const double mx = m.x, my = m.y, mz = m.z, e = kXform ? xd[h] : pd[h];
+    const unsigned long long bit2 = 1ull << h;
+    double* dh = st ? tab + h * st : h == keep ? tab : scratch2;
+    unsigned long long any_in2 = 0u;
     for (int i = 0; i < npp; ++i) {
       const double s = nx * px[i] + ny * py[i] + nz * pz[i] - d;
+      const double s2 = mx * px[i] + my * py[i] + mz * pz[i] - e;
       dg[i] = s;
-      o64[i] |= (s > 0.0 ? ~0ull : 0ull) & bit;
-      nr |= std::fabs(s) <= tau ? ~0ull : 0ull;
+      dh[i] = s2;
+      o64[i] |= ((s > 0.0 ? ~0ull : 0ull) & bit) | ((s2 > 0.0 ? ~0ull : 0ull) & bit2);
+      nr |= (std::fabs(s) <= tau ? ~0ull : 0ull) | (std::fabs(s2) <= tau ? ~0ull : 0ull);
       any_in |= s < 0.0 ? ~0ull : 0ull;
+      any_in2 |= s2 < 0.0 ? ~0ull : 0ull;
     }
     if (!any_in) return g;
+    if (!any_in2) return h;
   }
   for (int i = 0; i < np; ++i) out[i] = unsigned(o64[i]);
   any_near |= nr != 0u;
