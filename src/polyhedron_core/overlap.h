@@ -81,8 +81,21 @@ PCORE_FN int bit_span(unsigned m) {
 // B moved into A's frame, with the classification tables. Lives on the stack of one kernel call;
 // only the entries of candidate faces/planes are written and read.
 // Doubles of one body's distance table (PairFrame): one row of the padded (even) vertex count per
-// plane index up to the highest classified one (every built-in pair fits: 18 x 14 at most).
+// plane index up to the highest classified one (every built-in pair fits: 18 x 14 at most). Host
+// only: on the GPU (no SIMD; the table would be 3.5 KB more local memory per thread, written for every
+// vertex and plane) only the first plane's row is kept and the edge kernel recomputes its distances,
+// as before; and classify tests one plane at a time (two at a time cost the edge-only kernel 36 more
+// registers, over its cap of 128). Both give the same bits either way (-DPCORE_CLASSIFY_SCALAR: the
+// GPU's choice on the host, for A/B checks).
+#if defined(__CUDA_ARCH__) || defined(PCORE_CLASSIFY_SCALAR)
+constexpr int kDistTab = kMaxVerts;
+constexpr bool kDistRows = false;
+constexpr bool kClassifyPairs = false;
+#else
 constexpr int kDistTab = 256;
+constexpr bool kDistRows = true;
+constexpr bool kClassifyPairs = true;
+#endif
 
 struct PairFrame {
   Vec3 wb[kMaxVerts];   // B's vertices in A's frame
@@ -238,7 +251,7 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
   double scratch[kMaxVerts];
   // rows g * st of tab when every plane up to the highest one fits, else only plane keep's, at 0
   const int nrows = bit_span(mask | (first >= 0 ? 1u << first : 0u));
-  const int st = (tab && nrows * npp <= kDistTab) ? npp : 0;
+  const int st = (kDistRows && tab && nrows * npp <= kDistTab) ? npp : 0;
   if (stride) *stride = st;
   // plane first (a member of mask, or -1) is tested first, alone: the likeliest separating plane;
   // the others two at a time (one pass over the points for both), the lower index tested first
@@ -246,7 +259,8 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
   double scratch2[kMaxVerts];
   for (int g = first; g >= 0 || mask; g = -1) {
     if (g < 0) g = pop_lowest(mask);
-    const int h = (g != first && mask) ? pop_lowest(mask) : -1;
+    int h = -1;
+    if (kClassifyPairs && g != first && mask) h = pop_lowest(mask);
     if (kXform) {
       xn[g] = mat_mul(*r, X->n[g]);
       xd[g] = X->d[g] + dot(xn[g], *t);

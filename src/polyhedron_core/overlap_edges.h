@@ -145,8 +145,8 @@ PCORE_FN PCORE_KERNEL_INLINE int edge_pieces(const Convex& X, unsigned faces, un
       for (unsigned m = o0; m;) {  // i0 outside, i1 inside: entering
         const int g = pop_lowest(m);
         const double* dg = dtab + g * stride;
-        const double d0 = stride ? dg[i0] : plane_dist(pn[g], pd[g], verts[i0]);
-        const double d1 = stride ? dg[i1] : plane_dist(pn[g], pd[g], verts[i1]);
+        const double d0 = (kDistRows && stride) ? dg[i0] : plane_dist(pn[g], pd[g], verts[i0]);
+        const double d1 = (kDistRows && stride) ? dg[i1] : plane_dist(pn[g], pd[g], verts[i1]);
         const double t = d0 / (d0 - d1);
         if (t > t0) {
           t0 = t;
@@ -158,8 +158,8 @@ PCORE_FN PCORE_KERNEL_INLINE int edge_pieces(const Convex& X, unsigned faces, un
       for (unsigned m = o1; m;) {  // exiting
         const int g = pop_lowest(m);
         const double* dg = dtab + g * stride;
-        const double d0 = stride ? dg[i0] : plane_dist(pn[g], pd[g], verts[i0]);
-        const double d1 = stride ? dg[i1] : plane_dist(pn[g], pd[g], verts[i1]);
+        const double d0 = (kDistRows && stride) ? dg[i0] : plane_dist(pn[g], pd[g], verts[i0]);
+        const double d1 = (kDistRows && stride) ? dg[i1] : plane_dist(pn[g], pd[g], verts[i1]);
         const double t = d0 / (d0 - d1);
         if (t < t1) {
           t1 = t;
