@@ -224,12 +224,14 @@ PCORE_FN const Vec3* clip_more(const Vec3* poly, int& n, Vec3* buf, Vec3* tmp, c
 // FMA contraction).
 // kXform: the planes are X's (B's) planes, moved into A's frame here by (r, t), plane by plane, into
 // xn/xd (pn/pd unused), so that a pair separated by the first plane tested pays for one transform only.
+// out_or (optional): the OR of out[0..np) (the planes with some point strictly outside).
 template <bool kXform = false>
 PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, const Vec3* pn, const double* pd,
                                           double tau, unsigned* out, int keep, double* tab, int* stride, int& any_near,
                                           int first = -1,
                                           const Convex* X = nullptr, const Mat3* r = nullptr,
-                                          const Vec3* t = nullptr, Vec3* xn = nullptr, double* xd = nullptr) {
+                                          const Vec3* t = nullptr, Vec3* xn = nullptr, double* xd = nullptr,
+                                          unsigned* out_or = nullptr) {
   // 64-bit lanes throughout (masks, flags) and an even count (the last point repeated), so that the
   // inner loop vectorises without a scalar tail or type conversions.
   double px[kMaxVerts], py[kMaxVerts], pz[kMaxVerts];
@@ -303,7 +305,12 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
     if (!any_in) return g;
     if (!any_in2) return h;
   }
-  for (int i = 0; i < np; ++i) out[i] = unsigned(o64[i]);
+  unsigned long long oor = 0u;
+  for (int i = 0; i < np; ++i) {
+    out[i] = unsigned(o64[i]);
+    oor |= o64[i];
+  }
+  if (out_or) *out_or = unsigned(oor);
   any_near |= nr != 0u;
   return -1;
 }
@@ -476,8 +483,9 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   // |dist| <= tau (coplanarity candidates); near_b / near_a: their OR per body.
   const double tau = 64.0 * kUnit * rs;
   int any_near = 0;
+  unsigned out_any_a = 0u;  // the planes of B with a vertex of A strictly outside
   const int gsep = classify<true>(A.v, A.nv, cand_b, nullptr, nullptr, tau, P.out_a, gbest, P.dtab_a, &P.stride_a, any_near,
-                                  ((cand_b >> gbest) & 1u) ? gbest : -1, &B, &r, &t, P.nb, P.db);
+                                  ((cand_b >> gbest) & 1u) ? gbest : -1, &B, &r, &t, P.nb, P.db, &out_any_a);
   if (gsep >= 0) return note_sep(sep, gsep + 1);
 
   // 4b'. live_a: the candidate faces of A not entirely outside one plane of B by more than tau (a face
@@ -563,9 +571,6 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   // Without near vertices, a face of B whose plane has every vertex of A strictly inside (by more than
   // tau) does not meet A: it need not be masked or clipped (its polygon would be empty). (The same test
   // for A's faces removes too few to pay for itself.)
-  unsigned out_any_a = 0u;
-  if (!any_near)
-    for (int i = 0; i < A.nv; ++i) out_any_a |= P.out_a[i];
   const unsigned faces_b = cand_b & ~skip_b & (any_near ? ~0u : out_any_a);
   const unsigned alive_a = (copl_a ? face_masks(A, cand_a, P.out_a, skip_a, cut_a) : alive0_a) & live_a;
   const unsigned alive_b = face_masks(B, faces_b, P.out_b, nullptr, cut_b);

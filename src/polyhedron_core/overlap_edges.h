@@ -230,8 +230,9 @@ PCORE_FN PCORE_KERNEL_INLINE void edge_faces_finish(const EdgeState& st, const V
 }
 
 // The edge kernel after overlap_core's classification (tables in P; alive_a/alive_b: the faces not
-// entirely outside one plane of the other body, no coplanar pair). True: out is the result. False:
-// give up (out untouched), the clipper must run.
+// entirely outside one plane of the other body, no coplanar pair). out is zero on entry (overlap_core
+// sets it so). True: out is the result (left zero when V = 0). False: give up (out untouched), the
+// clipper must run.
 template <bool kFull>
 PCORE_FN bool overlap_edges(const Convex& A, const Convex& B, const PairFrame& P, unsigned cand_a, unsigned live_a,
                             unsigned alive_a, unsigned alive_b, double rs, Contact& out, EdgeState& st) {
@@ -248,7 +249,6 @@ PCORE_FN bool overlap_edges(const Convex& A, const Convex& B, const PairFrame& P
   if (status == kEdgeOk)
     status = edge_pieces<kFull, false>(B, alive_b, alive_a, P.wb, P.nb, P.out_b, A.n, A.d, P.dtab_b, P.stride_b, A.n, P.nb, st);
   if (status == kEdgeEmpty) {
-    out = contact_zero();
     return true;
   }
   if (status != kEdgeOk) return false;
@@ -262,13 +262,11 @@ PCORE_FN bool overlap_edges(const Convex& A, const Convex& B, const PairFrame& P
       unsigned any_out = 0u;
       for (int j = 0; j < B.nv; ++j) any_out |= P.out_b[j];
       if (!any_out) return false;
-      out = contact_zero();
       return true;
     }
     for (unsigned m = cand_a & ~live_a; m;) {
       const int f = pop_lowest(m);
       if (plane_dist(A.n[f], A.d[f], st.o) > 0.0) {
-        out = contact_zero();
         return true;
       }
     }
@@ -281,7 +279,6 @@ PCORE_FN bool overlap_edges(const Convex& A, const Convex& B, const PairFrame& P
   Vec3 sa = {0.0, 0.0, 0.0}, sb = {0.0, 0.0, 0.0}, ma = {0.0, 0.0, 0.0};
   edge_faces_finish<kFull, true>(st, A.n, acc, sa, ma, scal);
   edge_faces_finish<kFull, false>(st, P.nb, acc, sb, ma, scal);
-  out = contact_zero();
   contact_from_boundary<kFull>(acc, rs, sa, sb, ma, scal, out);
   return true;
 }
