@@ -219,8 +219,8 @@ PCORE_FN const Vec3* clip_more(const Vec3* poly, int& n, Vec3* buf, Vec3* tmp, c
 // instead of recomputing them: the same bits. any_near |= some |dist| <= tau (no coplanar face is possible
 // otherwise; the per-vertex near bits are then built from dist, see near_bits). Returns a plane with
 // no point strictly inside (separating or touching support plane), or -1: the first one in the order
-// tested (first, then index order), the planes after first being tested two at a time, in one pass
-// over the points. Structure of arrays so that the inner loop vectorises; the distance is plane_dist's expression term by term (same bits without
+// tested (first, then index order), the planes after first being tested two at a time (kXform), in one
+// pass over the points. Structure of arrays so that the inner loop vectorises; the distance is plane_dist's expression term by term (same bits without
 // FMA contraction).
 // kXform: the planes are X's (B's) planes, moved into A's frame here by (r, t), plane by plane, into
 // xn/xd (pn/pd unused), so that a pair separated by the first plane tested pays for one transform only.
@@ -256,13 +256,15 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
   const int st = (kDistRows && tab && nrows * npp <= kDistTab) ? npp : 0;
   if (stride) *stride = st;
   // plane first (a member of mask, or -1) is tested first, alone: the likeliest separating plane;
-  // the others two at a time (one pass over the points for both), the lower index tested first
+  // for A's vertices against B's planes (kXform: the many candidate planes) the others two at a time
+  // (one pass over the points for both; the lower index tested first). B's vertices against the few
+  // live planes of A one at a time: pairing there cost the rejected pairs more than it saved.
   if (first >= 0) mask &= ~(1u << first);
   double scratch2[kMaxVerts];
   for (int g = first; g >= 0 || mask; g = -1) {
     if (g < 0) g = pop_lowest(mask);
     int h = -1;
-    if (kClassifyPairs && g != first && mask) h = pop_lowest(mask);
+    if (kClassifyPairs && kXform && g != first && mask) h = pop_lowest(mask);
     if (kXform) {
       xn[g] = mat_mul(*r, X->n[g]);
       xd[g] = X->d[g] + dot(xn[g], *t);
