@@ -91,10 +91,13 @@ PCORE_FN int bit_span(unsigned m) {
 constexpr int kDistTab = kMaxVerts;
 constexpr bool kDistRows = false;
 constexpr bool kClassifyPairs = false;
+constexpr bool kEdgeZeroOut = true;  // overlap_edges zeroes out again: without it nvcc spills more under
+                                     // the 128-register cap (edge-only pieces: 500 -> 572 B)
 #else
 constexpr int kDistTab = 256;
 constexpr bool kDistRows = true;
 constexpr bool kClassifyPairs = true;
+constexpr bool kEdgeZeroOut = false;  // out is zero on entry (overlap_core)
 #endif
 
 struct PairFrame {
@@ -628,8 +631,8 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   // clipping order (clip_by_mask): the most separating plane of the other body first, then index order
   const int first_b = gbest, first_a = fbest;
   // their rows of the distance tables (read only when the plane is in the clipping mask: classified)
-  const double* const dist_first_b = P.dtab_a + (((cand_b >> first_b) & 1u) ? first_b * P.stride_a : 0);
-  const double* const dist_first_a = P.dtab_b + (((live_a >> first_a) & 1u) ? first_a * P.stride_b : 0);
+  const double* const dist_first_b = P.dtab_a + ((kDistRows && ((cand_b >> first_b) & 1u)) ? first_b * P.stride_a : 0);
+  const double* const dist_first_a = P.dtab_b + ((kDistRows && ((live_a >> first_a) & 1u)) ? first_a * P.stride_b : 0);
 
   // 4c. clipping and moments.
   VolumeAcc acc;

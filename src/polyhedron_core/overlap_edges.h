@@ -249,6 +249,7 @@ PCORE_FN bool overlap_edges(const Convex& A, const Convex& B, const PairFrame& P
   if (status == kEdgeOk)
     status = edge_pieces<kFull, false>(B, alive_b, alive_a, P.wb, P.nb, P.out_b, A.n, A.d, P.dtab_b, P.stride_b, A.n, P.nb, st);
   if (status == kEdgeEmpty) {
+    if (kEdgeZeroOut) out = contact_zero();
     return true;
   }
   if (status != kEdgeOk) return false;
@@ -262,11 +263,13 @@ PCORE_FN bool overlap_edges(const Convex& A, const Convex& B, const PairFrame& P
       unsigned any_out = 0u;
       for (int j = 0; j < B.nv; ++j) any_out |= P.out_b[j];
       if (!any_out) return false;
+      if (kEdgeZeroOut) out = contact_zero();
       return true;
     }
     for (unsigned m = cand_a & ~live_a; m;) {
       const int f = pop_lowest(m);
       if (plane_dist(A.n[f], A.d[f], st.o) > 0.0) {
+        if (kEdgeZeroOut) out = contact_zero();
         return true;
       }
     }
@@ -279,6 +282,7 @@ PCORE_FN bool overlap_edges(const Convex& A, const Convex& B, const PairFrame& P
   Vec3 sa = {0.0, 0.0, 0.0}, sb = {0.0, 0.0, 0.0}, ma = {0.0, 0.0, 0.0};
   edge_faces_finish<kFull, true>(st, A.n, acc, sa, ma, scal);
   edge_faces_finish<kFull, false>(st, P.nb, acc, sb, ma, scal);
+  if (kEdgeZeroOut) out = contact_zero();
   contact_from_boundary<kFull>(acc, rs, sa, sb, ma, scal, out);
   return true;
 }
