@@ -812,11 +812,18 @@ namespace detail {
 // max over A of axis.v + margin < min over B (posed by r, t) of axis.w: an axis separating the bodies
 // by more than rounding (margin 64u (r_A + r_B) |axis|_1), so that the kernel too gives V = 0.
 PCORE_FN bool axis_separates(const Convex& A, const Convex& B, const Mat3& r, const Vec3& t, const Vec3& axis) {
+  // (comparisons, not std::fmax/fmin: gcc calls libm for those, ~10 Ir per vertex; no NaN here)
   double amax = dot(axis, A.v[0]);
-  for (int i = 1; i < A.nv; ++i) amax = std::fmax(amax, dot(axis, A.v[i]));
+  for (int i = 1; i < A.nv; ++i) {
+    const double s = dot(axis, A.v[i]);
+    amax = s > amax ? s : amax;
+  }
   const Vec3 ab = mat_mul_t(r, axis);
   double bmin = dot(ab, B.v[0]);
-  for (int j = 1; j < B.nv; ++j) bmin = std::fmin(bmin, dot(ab, B.v[j]));
+  for (int j = 1; j < B.nv; ++j) {
+    const double s = dot(ab, B.v[j]);
+    bmin = s < bmin ? s : bmin;
+  }
   const double margin =
       64.0 * kUnit * (A.radius + B.radius) * (std::fabs(axis.x) + std::fabs(axis.y) + std::fabs(axis.z));
   return amax + margin < bmin + dot(axis, t);
