@@ -130,16 +130,13 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::geometry_pas
   defer(c) = npc < 0;
   if (npc < 0) return;
   if (update_history) store_caches(ps, sc);
-  const pcore::Contact &ct = pc[0].c;
-  geom(c, 0) = npc;
-  if (npc == 0) return;
-  geom(c, 1) = ct.volume;
-  geom(c, 2) = ct.centroid.x, geom(c, 3) = ct.centroid.y, geom(c, 4) = ct.centroid.z;
-  geom(c, 5) = ct.area_vector.x, geom(c, 6) = ct.area_vector.y, geom(c, 7) = ct.area_vector.z;
-  geom(c, 8) = ct.contact_area;
-  geom(c, 9) = ct.normal.x, geom(c, 10) = ct.normal.y, geom(c, 11) = ct.normal.z;
-  geom(c, 12) = ct.moment_a.x, geom(c, 13) = ct.moment_a.y, geom(c, 14) = ct.moment_a.z;
-  geom(c, 15) = ct.surface_area;
+  if (npc == 0) {
+    geom(c, 0) = 0.0;    // V = 0: no contact (law_pass reads nothing else)
+    return;
+  }
+  double g[pcore::kContactDoubles];
+  pcore::contact_store(pc[0].c, g);
+  for (int k = 0; k < pcore::kContactDoubles; k++) geom(c, k) = g[k];
 }
 
 // split kernel 3b: apply() on the contact of geometry_pass() (deferred pairs: only their "no contact" row)
@@ -150,18 +147,12 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::law_pass(con
   if (defer(c)) return;
   const PairSlot ps = slot_of(c);
   pcore::PieceContact pc[1];
-  const int npc = int(geom(c, 0));
+  const int npc = geom(c, 0) > 0.0 ? 1 : 0;
   if (npc) {
-    pcore::Contact &ct = pc[0].c;
+    double g[pcore::kContactDoubles];
+    for (int k = 0; k < pcore::kContactDoubles; k++) g[k] = geom(c, k);
     pc[0].k = pc[0].l = 0;
-    ct.overlap = 1;
-    ct.volume = geom(c, 1);
-    ct.centroid = pcore::Vec3{geom(c, 2), geom(c, 3), geom(c, 4)};
-    ct.area_vector = pcore::Vec3{geom(c, 5), geom(c, 6), geom(c, 7)};
-    ct.contact_area = geom(c, 8);
-    ct.normal = pcore::Vec3{geom(c, 9), geom(c, 10), geom(c, 11)};
-    ct.moment_a = pcore::Vec3{geom(c, 12), geom(c, 13), geom(c, 14)};
-    ct.surface_area = geom(c, 15);
+    pc[0].c = pcore::contact_load(g);
   }
   apply(c, ps, pose_of(ps.a), pose_of(ps.b), pc, npc, ev);
 }
@@ -540,7 +531,7 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
       const int n = ncand + ncand / 4 + 16;
       d_defer = Kokkos::View<int *, DeviceType>("polyhedron/volume/kk:defer", n);
       d_deferred = Kokkos::View<int *[2], DeviceType>("polyhedron/volume/kk:deferred", n);
-      d_geom = Kokkos::View<double *[kPPVGeom], DeviceType>("polyhedron/volume/kk:geom", n);
+      d_geom = Kokkos::View<double *[pcore::kContactDoubles], DeviceType>("polyhedron/volume/kk:geom", n);
     }
     k.defer = d_defer;
     k.deferred = d_deferred;

@@ -25,7 +25,8 @@
    separation caches or the core's cheap tests show apart (pcore::pieces_separated_cached) are
    finished there, the others compacted by a second scan; (3) one thread per remaining pair: the core's
    overlap_pieces_cached (the clip), the law, history, f/torque by atomic adds on both atoms,
-   energy/virial as a reduction. The screen changes no result (the pair kernel would reach the same
+   energy/virial as a reduction (with POLYHEDRON_KK_SPLIT=1..3 and convex shapes: a geometry kernel,
+   a law kernel, and this kernel on the pairs the geometry kernel defers; docs/dev/kokkos.md). The screen changes no result (the pair kernel would reach the same
    answer and caches): it keeps the pairs that need the clip together, so that fewer threads of a
    warp idle while others clip. */
 #ifdef PAIR_CLASS
@@ -53,9 +54,6 @@ template <class DeviceType> class FixNeighHistoryPolyhedronKokkos;
 
 // Doubles per contact record on the device: i, j, V, A_c, S_area, normal(3), dc(3), force(3)
 constexpr int kPPVRecord = 14;
-// Doubles per pair between the split kernels: npc (0/1), V, centroid(3), S(3), A_c, normal(3), M_A(3),
-// scalar area
-constexpr int kPPVGeom = 16;
 
 // Device data of one compute() (a plain functor: no LAMMPS object is copied to the device).
 template <class DeviceType> struct PairPolyhedronVolumeKernel {
@@ -79,7 +77,7 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   Kokkos::View<int *, DeviceType> keep;                     // [cand]: 1 = passed on by the screen
   Kokkos::View<int *, DeviceType> defer;                    // [pair]: 1 = left by the edge pass (split)
   Kokkos::View<int *[2], DeviceType> deferred;              // (i, jj) of those, for the full pass
-  Kokkos::View<double *[kPPVGeom], DeviceType> geom;        // [pair]: npc, then the Contact (split)
+  Kokkos::View<double *[pcore::kContactDoubles], DeviceType> geom;    // [pair]: the Contact (split; V = 0: none)
   Kokkos::View<const pcore::Shape *, DeviceType> shape;    // the atom style's table
   Kokkos::View<const int *, DeviceType> type_shape;
   Kokkos::View<const pcore::LawParams **, DeviceType> law;  // [itype][jtype]
@@ -100,21 +98,16 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   // kernel's cheap tests show apart is finished here (as the pair kernel would); returns 1 for the
   // others, which compact() then gathers into clip[] for the pair kernel
   template <int MAXPC> KOKKOS_INLINE_FUNCTION int screen(const int c) const;
-  KOKKOS_INLINE_FUNCTION void compact(const int c, int &offset, const bool final) const
+  // scan step over the candidates: those with flag(c) set gathered into to[] in candidate order
+  // (flag/to = keep/clip after the screen, defer/deferred after the split's geometry pass)
+  KOKKOS_INLINE_FUNCTION void compact(const Kokkos::View<int *, DeviceType> &flag,
+                                      const Kokkos::View<int *[2], DeviceType> &to, const int c, int &offset,
+                                      const bool final) const
   {
-    if (!keep(c)) return;
+    if (!flag(c)) return;
     if (final) {
-      clip(offset, 0) = cand(c, 0);
-      clip(offset, 1) = cand(c, 1);
-    }
-    offset++;
-  }
-  KOKKOS_INLINE_FUNCTION void compact_deferred(const int c, int &offset, const bool final) const
-  {
-    if (!defer(c)) return;
-    if (final) {
-      deferred(offset, 0) = cand(c, 0);
-      deferred(offset, 1) = cand(c, 1);
+      to(offset, 0) = cand(c, 0);
+      to(offset, 1) = cand(c, 1);
     }
     offset++;
   }
@@ -201,8 +194,8 @@ template <class DeviceType, int kMode = 0> struct PairPolyhedronVolumeScan {
   PairPolyhedronVolumeKernel<DeviceType> k;
   KOKKOS_INLINE_FUNCTION void operator()(const int n, int &offset, const bool final) const
   {
-    if (kMode == 1) k.compact(n, offset, final);
-    else if (kMode == 2) k.compact_deferred(n, offset, final);
+    if (kMode == 1) k.compact(k.keep, k.clip, n, offset, final);
+    else if (kMode == 2) k.compact(k.defer, k.deferred, n, offset, final);
     else k.candidates(n, offset, final);
   }
 };
@@ -250,7 +243,7 @@ template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhe
   Kokkos::View<int *[2], DeviceType> d_cand, d_clip;
   Kokkos::View<int *, DeviceType> d_keep, d_defer;
   Kokkos::View<int *[2], DeviceType> d_deferred;
-  Kokkos::View<double *[kPPVGeom], DeviceType> d_geom;
+  Kokkos::View<double *[pcore::kContactDoubles], DeviceType> d_geom;
   Kokkos::View<double **, Kokkos::LayoutRight, DeviceType> d_rec;
   DAT::tdual_efloat_1d k_eatom;
   DAT::tdual_virial_array k_vatom;

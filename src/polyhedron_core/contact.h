@@ -31,6 +31,29 @@ PCORE_FN Contact contact_zero() {
   return c;
 }
 
+// A contact as kContactDoubles doubles (handed between kernels): V, centroid, S, A_c, normal, M_A,
+// scalar area; overlap is not stored (it is V > 0).
+constexpr int kContactDoubles = 15;
+PCORE_FN void contact_store(const Contact& c, double* o) {
+  const double v[kContactDoubles] = {c.volume,       c.centroid.x,  c.centroid.y,   c.centroid.z,
+                                     c.area_vector.x, c.area_vector.y, c.area_vector.z, c.contact_area,
+                                     c.normal.x,     c.normal.y,    c.normal.z,     c.moment_a.x,
+                                     c.moment_a.y,   c.moment_a.z,  c.surface_area};
+  for (int k = 0; k < kContactDoubles; ++k) o[k] = v[k];
+}
+PCORE_FN Contact contact_load(const double* o) {
+  Contact c;
+  c.overlap = o[0] > 0.0 ? 1 : 0;
+  c.volume = o[0];
+  c.centroid = {o[1], o[2], o[3]};
+  c.area_vector = {o[4], o[5], o[6]};
+  c.contact_area = o[7];
+  c.normal = {o[8], o[9], o[10]};
+  c.moment_a = {o[11], o[12], o[13]};
+  c.surface_area = o[14];
+  return c;
+}
+
 // Sets contact_area and normal from area_vector (no NaN for a zero vector).
 PCORE_FN void contact_finish_area(Contact& c) {
   const double a2 = dot(c.area_vector, c.area_vector);

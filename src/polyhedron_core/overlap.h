@@ -264,45 +264,46 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
   // live planes of A one at a time: pairing there cost the rejected pairs more than it saved.
   if (first >= 0) mask &= ~(1u << first);
   double scratch2[kMaxVerts];
-  for (int g = first; g >= 0 || mask; g = -1) {
-    if (g < 0) g = pop_lowest(mask);
-    int h = -1;
-    if (kClassifyPairs && kXform && g != first && mask) h = pop_lowest(mask);
+  // plane g as one classification row: its plane (moved into A's frame first when kXform), its bit and
+  // where its distances go
+  struct Row {
+    double nx, ny, nz, d;
+    unsigned long long bit;
+    double* dist;
+    PCORE_FN double at(double x, double y, double z) const { return nx * x + ny * y + nz * z - d; }
+  };
+  auto row = [&](int g, double* scr) {
     if (kXform) {
       xn[g] = mat_mul(*r, X->n[g]);
       xd[g] = X->d[g] + dot(xn[g], *t);
     }
     const Vec3& n = kXform ? xn[g] : pn[g];
-    const double nx = n.x, ny = n.y, nz = n.z, d = kXform ? xd[g] : pd[g];
-    const unsigned long long bit = 1ull << g;
-    double* dg = st ? tab + g * st : g == keep ? tab : scratch;
+    return Row{n.x, n.y, n.z, kXform ? xd[g] : pd[g], 1ull << g, st ? tab + g * st : g == keep ? tab : scr};
+  };
+  for (int g = first; g >= 0 || mask; g = -1) {
+    if (g < 0) g = pop_lowest(mask);
+    int h = -1;
+    if (kClassifyPairs && kXform && g != first && mask) h = pop_lowest(mask);
+    const Row a = row(g, scratch);
     unsigned long long any_in = 0u;
     if (h < 0) {
       for (int i = 0; i < npp; ++i) {
-        const double s = nx * px[i] + ny * py[i] + nz * pz[i] - d;
-        dg[i] = s;
-        o64[i] |= (s > 0.0 ? ~0ull : 0ull) & bit;
+        const double s = a.at(px[i], py[i], pz[i]);
+        a.dist[i] = s;
+        o64[i] |= (s > 0.0 ? ~0ull : 0ull) & a.bit;
         nr |= std::fabs(s) <= tau ? ~0ull : 0ull;
         any_in |= s < 0.0 ? ~0ull : 0ull;
       }
       if (!any_in) return g;
       continue;
     }
-    if (kXform) {
-      xn[h] = mat_mul(*r, X->n[h]);
-      xd[h] = X->d[h] + dot(xn[h], *t);
-    }
-    const Vec3& m = kXform ? xn[h] : pn[h];
-    const double mx = m.x, my = m.y, mz = m.z, e = kXform ? xd[h] : pd[h];
-    const unsigned long long bit2 = 1ull << h;
-    double* dh = st ? tab + h * st : h == keep ? tab : scratch2;
+    const Row b = row(h, scratch2);
     unsigned long long any_in2 = 0u;
     for (int i = 0; i < npp; ++i) {
-      const double s = nx * px[i] + ny * py[i] + nz * pz[i] - d;
-      const double s2 = mx * px[i] + my * py[i] + mz * pz[i] - e;
-      dg[i] = s;
-      dh[i] = s2;
-      o64[i] |= ((s > 0.0 ? ~0ull : 0ull) & bit) | ((s2 > 0.0 ? ~0ull : 0ull) & bit2);
+      const double s = a.at(px[i], py[i], pz[i]), s2 = b.at(px[i], py[i], pz[i]);
+      a.dist[i] = s;
+      b.dist[i] = s2;
+      o64[i] |= ((s > 0.0 ? ~0ull : 0ull) & a.bit) | ((s2 > 0.0 ? ~0ull : 0ull) & b.bit);
       nr |= (std::fabs(s) <= tau ? ~0ull : 0ull) | (std::fabs(s2) <= tau ? ~0ull : 0ull);
       any_in |= s < 0.0 ? ~0ull : 0ull;
       any_in2 |= s2 < 0.0 ? ~0ull : 0ull;
