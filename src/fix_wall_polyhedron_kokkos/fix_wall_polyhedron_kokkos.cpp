@@ -84,7 +84,7 @@ KOKKOS_INLINE_FUNCTION void FixWallPolyhedronKernel<DeviceType>::operator()(cons
 
 template <class DeviceType>
 FixWallPolyhedronKokkos<DeviceType>::FixWallPolyhedronKokkos(LAMMPS *lmp, int narg, char **arg) :
-    FixWallPolyhedron(lmp, narg, arg), avecKK(nullptr)
+    FixWallPolyhedron(lmp, narg, arg), avecKK(nullptr), out_on_device(0)
 {
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
@@ -158,13 +158,34 @@ template <class DeviceType> void FixWallPolyhedronKokkos<DeviceType>::wall_force
     k.wall_coord[w] = w < nwall ? wall_coord[w] : 0.0;
   }
 
-  FixWallPolyhedronOut out;
-  Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, atom->nlocal), k, out);
+  // reduced into device memory: no fence here (a host result would make the host wait every step)
+  if (d_out.data() == nullptr) d_out = Kokkos::View<FixWallPolyhedronOut, DeviceType>("wall/polyhedron/kk:out");
+  Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, atom->nlocal), k, d_out);
   k_history.template modify<DeviceType>();
   atomKK->modified(execution_space, datamask_modify);
-
-  for (int m = 0; m <= kMaxWalls * kOut; m++) local_out[m] = out.v[m];
+  out_on_device = 1;
   out_reduced = 0;
+}
+
+template <class DeviceType> void FixWallPolyhedronKokkos<DeviceType>::fetch_out()
+{
+  if (!out_on_device) return;
+  FixWallPolyhedronOut out;
+  Kokkos::deep_copy(out, d_out);
+  for (int m = 0; m <= kMaxWalls * kOut; m++) local_out[m] = out.v[m];
+  out_on_device = 0;
+}
+
+template <class DeviceType> double FixWallPolyhedronKokkos<DeviceType>::compute_scalar()
+{
+  fetch_out();
+  return FixWallPolyhedron::compute_scalar();
+}
+
+template <class DeviceType> double FixWallPolyhedronKokkos<DeviceType>::compute_vector(int n)
+{
+  fetch_out();
+  return FixWallPolyhedron::compute_vector(n);
 }
 
 /* per-atom history on the host (sorting, exchange, restart): the base class's code on the DualView's

@@ -6,7 +6,9 @@
    bit-for-bit those of the CPU fix. The per-atom history lives in a DualView whose host side is the
    base class's `history` array: the kernel works on the device side, the host-side functions of the
    base (copy for sorting, exchange, restart) sync it to the host first and mark it modified there.
-   Outputs (wall forces, touching counts, energy) are a parallel reduction. */
+   Outputs (wall forces, touching counts, energy) are a parallel reduction into device memory, copied
+   to the host only when thermo or a compute asks for them (compute_scalar/vector): no wait for the
+   device in the time step. */
 #ifdef FIX_CLASS
 // clang-format off
 FixStyle(wall/polyhedron/kk,FixWallPolyhedronKokkos<LMPDeviceType>);
@@ -80,14 +82,19 @@ template <class DeviceType> class FixWallPolyhedronKokkos : public FixWallPolyhe
   int unpack_exchange(int, double *) override;
   int pack_restart(int, double *) override;
   void unpack_restart(int, int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
 
  protected:
   class AtomVecPolyhedronKokkos *avecKK;
   DAT::tdual_float_2d k_history;
   Kokkos::View<double *, DeviceType> d_type_aref;
   Kokkos::View<double *[3], DeviceType> d_type_inertia;
+  Kokkos::View<FixWallPolyhedronOut, DeviceType> d_out;    // the last wall_forces()' outputs
+  int out_on_device;                                        // d_out newer than local_out
 
   void wall_forces(int history_update) override;
+  void fetch_out();
 };
 
 }    // namespace LAMMPS_NS
