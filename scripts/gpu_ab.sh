@@ -18,6 +18,9 @@ DEPS="$REPO/build/deps"
 LOGS="${OUT:-$REPO/build/gpu-logs}/ab"; mkdir -p "$LOGS"
 read -r -a KK <<< "${KK_ARGS:--k on g 1 -sf kk -pk kokkos neigh half newton off}"
 declare -A RADIUS=([cube]=0.0043301270189221933 [sphenome]=0.0052705269063011307 [hexp]=0.008336861699178303)
+# a variant's log name: '=' and '/' replaced (the device tool does not return names with '=';
+# a value may be a path, e.g. POLYHEDRON_DEPS_DIR=/tmp/other-lammps)
+logname() { local s=${1//=/-}; echo "${s//\//_}"; }
 rate() {
   grep -E "^Loop time" "$2" | awk -v l="$1" \
     '{printf "%s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", l, $12, $9, $4, $12*$9/$4}'
@@ -58,15 +61,14 @@ case "${1:-}" in
     for ((rep = 1; rep <= ${AB_REPS:-3}; rep++)); do
       for t in "${variants[@]}"; do
         b="$REPO/build/polyhedron" e=(); [[ $t == base ]] && b="$AB_BUILD"; [[ $t == *=* ]] && e=("$t")
-        # (log names without '=': the device tool does not return such files)
         env "${e[@]}" POLYHEDRON_BUILD_DIR="$b" "$REPO/bin/lmp" -log none "${KK[@]}" -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
-          -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/$shape-${t//=/-}-$rep.txt" 2>&1
-        rate "measure $shape $t" "$LOGS/$shape-${t//=/-}-$rep.txt"
+          -var in "$rst" -var radius "$r" -var measure "$measure" > "$LOGS/$shape-$(logname "$t")-$rep.txt" 2>&1
+        rate "measure $shape $t" "$LOGS/$shape-$(logname "$t")-$rep.txt"
       done
     done
     for t in "${variants[@]}"; do
-      grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/$shape-${t//=/-}-${AB_REPS:-3}.txt" | sed "s/^/measure $shape $t: /"
-      grep -h -E "^BED_STATE" "$LOGS/$shape-${t//=/-}-${AB_REPS:-3}.txt" | sed "s/^/measure $shape $t: /"
+      grep -E "^(Pair|Neigh|Comm|Modify|Other) " "$LOGS/$shape-$(logname "$t")-${AB_REPS:-3}.txt" | sed "s/^/measure $shape $t: /"
+      grep -h -E "^BED_STATE" "$LOGS/$shape-$(logname "$t")-${AB_REPS:-3}.txt" | sed "s/^/measure $shape $t: /"
     done
     [[ ${KEEP:-0} == 1 ]] && mkdir -p "$(dirname "$kept")" && cp "$rst" "$kept"
     rm -f "$rst" ;;
