@@ -84,7 +84,7 @@ KOKKOS_INLINE_FUNCTION void FixWallPolyhedronKernel<DeviceType>::operator()(cons
 
 template <class DeviceType>
 FixWallPolyhedronKokkos<DeviceType>::FixWallPolyhedronKokkos(LAMMPS *lmp, int narg, char **arg) :
-    FixWallPolyhedron(lmp, narg, arg), avecKK(nullptr), out_on_device(0)
+    FixWallPolyhedron(lmp, narg, arg), avecKK(nullptr), d_out("wall/polyhedron/kk:out"), out_on_device(0)
 {
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
@@ -159,7 +159,6 @@ template <class DeviceType> void FixWallPolyhedronKokkos<DeviceType>::wall_force
   }
 
   // reduced into device memory: no fence here (a host result would make the host wait every step)
-  if (d_out.data() == nullptr) d_out = Kokkos::View<FixWallPolyhedronOut, DeviceType>("wall/polyhedron/kk:out");
   Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, atom->nlocal), k, d_out);
   k_history.template modify<DeviceType>();
   atomKK->modified(execution_space, datamask_modify);

@@ -37,6 +37,10 @@ endforeach()
 # the convex pair kernel's other variant (POLYHEDRON_KK_SPLIT: 0 = the fused kernel, else the split
 # geometry/law kernels with the fused one on the deferred pairs; see docs/dev/kokkos.md) on the same
 # references: both paths agree with the CPU style. The default is tested above.
+# On a CPU backend also the device communication paths (`comm device`; the CPU default is the classic
+# host comm, so only this exercises the atom style's device border/exchange packing outside a GPU):
+# with the patched CommKokkos (patches/lammps-29Sep2021-comm-kokkos-one-rank-device-exchange.patch)
+# exchange and borders stay on the device on one rank although the history fixes carry per-atom data.
 foreach(c bed box heat)
   set(_n 14)
   if(c STREQUAL "heat")
@@ -47,25 +51,14 @@ foreach(c bed box heat)
     -- ${KK_ARGS} newton off -in ${KK_DECK} ${VARS} -var case ${c} -var mode compare)
   set_tests_properties(lammps.kokkos_pair_${c}_kk_other_kernel PROPERTIES FIXTURES_REQUIRED kokkos_pair_${c}
     ENVIRONMENT "${LMP_ENV};POLYHEDRON_KK_SPLIT=${POLYHEDRON_KK_SPLIT_OTHER}")
-endforeach()
-
-# the device communication paths on a CPU backend (`comm device`; the CPU default is the classic host
-# comm, so only this exercises the atom style's device border/exchange packing outside a GPU): with the
-# patched CommKokkos (patches/lammps-29Sep2021-comm-kokkos-one-rank-device-exchange.patch) exchange and
-# borders stay on the device on one rank although the history fixes carry per-atom data
-if(NOT LAMMPS_KOKKOS_CUDA)
-  foreach(c bed box heat)
-    set(_n 14)
-    if(c STREQUAL "heat")
-      set(_n 18)
-    endif()
+  if(NOT LAMMPS_KOKKOS_CUDA)
     deck_test(lammps.kokkos_pair_${c}_kk_comm_device LABELS kokkos ARGS
       --count "${_n}:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED}
       --reject "Fixes cannot yet send exchange data in Kokkos communication"
       -- ${KK_ARGS} newton off comm device -in ${KK_DECK} ${VARS} -var case ${c} -var mode compare)
     set_tests_properties(lammps.kokkos_pair_${c}_kk_comm_device PROPERTIES FIXTURES_REQUIRED kokkos_pair_${c})
-  endforeach()
-endif()
+  endif()
+endforeach()
 
 # newton_pair on: agrees without friction (no history); with friction the /kk style refuses it
 deck_test(lammps.kokkos_pair_newton_on_cpu LABELS kokkos ARGS --expect "^KKPAIR_REF_WRITTEN bed$"
