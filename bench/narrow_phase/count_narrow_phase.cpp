@@ -3,7 +3,10 @@
 //   valgrind --tool=callgrind --collect-atstart=no ./count_narrow_phase cube cube full 1000
 // mode: full (overlap_shape, touching), volume (overlap_volume_shape, touching), rejected
 // (overlap_shape, non-touching neighbours), cached (overlap_convex_cached on the neighbours, caches
-// filled by an uninstrumented pass; convex shapes only). Seeds as bench_narrow_phase for the same pair index
+// filled by an uninstrumented pass; convex shapes only), warm (overlap_pieces_cached with warm caches,
+// overlap_warm.h, on the touching pairs moved by a settled-bed step, 1e-9 L and 1e-9 rad, after an
+// uninstrumented pass at the original poses built the caches), cold (the same loop and poses
+// through overlap_pieces_cached without warm caches: warm's baseline). Seeds as bench_narrow_phase for the same pair index
 // (argument 5, default 0 = the first combination, cube x cube). Divide Ir by the pair count.
 #include <cstdio>
 #include <cstdlib>
@@ -28,14 +31,14 @@ volatile double g_sink = 0.0;
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s A B full|volume|rejected [pairs] [combination index]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s A B full|volume|rejected|cached|warm|cold [pairs] [combination index]\n", argv[0]);
     return 2;
   }
   const Shape A = make_builtin(argv[1], 0.125), B = make_builtin(argv[2], 0.125);
   const std::string mode = argv[3];
   const int n = argc > 4 ? std::atoi(argv[4]) : 1000;
   const uint64_t k = argc > 5 ? uint64_t(std::atoi(argv[5])) : 0u;
-  const bool cached = mode == "cached";
+  const bool cached = mode == "cached", cold = mode == "cold", warm = mode == "warm" || cold;
   const bool rejected = mode == "rejected" || cached;
   const auto poses = make_bed_poses(A, B, n, 20261213 + 2 * k + (rejected ? 1 : 0), rejected ? 1.0 : 0.0);
   double s = 0.0;
@@ -43,8 +46,38 @@ int main(int argc, char** argv) {
   if (cached)
     for (size_t i = 0; i < poses.size(); ++i)
       overlap_convex_cached(A.piece[0], poses[i].a, B.piece[0], poses[i].b, cache[i]);
+  constexpr int kP = kMaxPieces * kMaxPieces;
+  std::vector<SeparationCache> pcache(warm ? poses.size() * kP : 0, SeparationCache{0, {0.0, 0.0, 0.0}});
+  std::vector<WarmCache> wcache(warm ? poses.size() * kP : 0, WarmCache{});
+  std::vector<Pose> moved;
+  PieceContact pc[kP];
+  if (warm) {
+    PoseRng rng(4711);
+    const double L = std::cbrt(0.125);
+    for (size_t i = 0; i < poses.size(); ++i) {
+      overlap_pieces_cached<detail::kPathEdgeFirst, true>(A, poses[i].a, B, poses[i].b, pc, kP, &pcache[i * kP],
+                                                           kMaxPieces, &wcache[i * kP]);
+      const Vec3 ax = rng.unit();
+      const double h = 0.5e-9;
+      Pose b = poses[i].b;
+      b.x = b.x + rng.unit() * (1e-9 * L);
+      b.q = normalise(Quat{std::cos(h), ax.x * std::sin(h), ax.y * std::sin(h), ax.z * std::sin(h)} * b.q);
+      moved.push_back(b);
+    }
+  }
   CALLGRIND_START_INSTRUMENTATION;
-  if (cached)
+  if (cold)
+    for (size_t i = 0; i < poses.size(); ++i) {
+      const int m = overlap_pieces_cached(A, poses[i].a, B, moved[i], pc, kP, &pcache[i * kP], kMaxPieces);
+      for (int j = 0; j < m; ++j) s += pc[j].c.volume;
+    }
+  else if (warm)
+    for (size_t i = 0; i < poses.size(); ++i) {
+      const int m = overlap_pieces_cached<detail::kPathEdgeFirst, true>(A, poses[i].a, B, moved[i], pc, kP,
+                                                                         &pcache[i * kP], kMaxPieces, &wcache[i * kP]);
+      for (int j = 0; j < m; ++j) s += pc[j].c.volume;
+    }
+  else if (cached)
     for (size_t i = 0; i < poses.size(); ++i)
       s += overlap_convex_cached(A.piece[0], poses[i].a, B.piece[0], poses[i].b, cache[i]).volume;
   else if (mode == "volume")

@@ -36,6 +36,7 @@ namespace {
 constexpr int kMaxPairs = pcore::kMaxPieces * pcore::kMaxPieces;
 constexpr int H = pcore::kLawHistory;
 constexpr int kC = pcore::kSeparationCacheDoubles;
+constexpr int kW = pcore::kWarmCacheDoubles;
 
 inline pcore::Vec3 v3(const double *a) { return pcore::Vec3{a[0], a[1], a[2]}; }
 inline pcore::Quat q4(const double *a) { return pcore::Quat{a[0], a[1], a[2], a[3]}; }
@@ -66,7 +67,8 @@ double cached_max_section(const pcore::Shape &s)
 
 PairPolyhedronVolume::PairPolyhedronVolume(LAMMPS *lmp) :
     Pair(lmp), omega_max(0.0), kmax(0.0), mmin(0.0), amax(0.0), energy_form(0), limit_damping(0),
-    kv(nullptr), rest(nullptr), mu(nullptr), ktr(nullptr), dt(0.0), dissipated(0.0), npiece_max(0), dnum(0),
+    warm(1), warm_slots(0), kv(nullptr), rest(nullptr), mu(nullptr), ktr(nullptr), dt(0.0), dissipated(0.0),
+    npiece_max(0), dnum(0),
     fix_dummy(nullptr), fix_history(nullptr), avec(nullptr)
 {
   single_enable = 1;
@@ -80,9 +82,9 @@ PairPolyhedronVolume::PairPolyhedronVolume(LAMMPS *lmp) :
   svector = new double[6];
   // compute pair polyhedron/volume: [1] the rate at which the contacts take kinetic energy out (W; damping
   // and tangential forces, pcore::LawResult::power_loss), [2] its time integral since the style was defined
-  nextra = 2;
-  pvector = new double[2];
-  pvector[0] = pvector[1] = 0.0;
+  nextra = 4;
+  pvector = new double[4];
+  pvector[0] = pvector[1] = pvector[2] = pvector[3] = 0.0;
   comm_forward = 0;
 
   // placeholder so that the history fix keeps this place in the fix list (as the granular styles do)
@@ -180,6 +182,7 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
 
   records.clear();
   double power_loss = 0.0;
+  long warm_hits = 0;
   pcore::PieceContact pc[kMaxPairs];
   pcore::SeparationCache sc[kMaxPairs];
   double hl[H];
@@ -202,6 +205,7 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
       if (rsq >= radsum * radsum) {
         touch[jj] = 0;
         if (update_history) memset(hist, 0, sizeof(double) * dnum);
+        else if (warm_slots) memset(&hist[P * P * (H + kC)], 0, sizeof(double) * kW);    // see below
         continue;
       }
       const int jtype = type[j];
@@ -215,7 +219,18 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
       // separation caches of the piece pairs (A, B orientation, after the law part of the history)
       double *hcache = &hist[P * P * H];
       for (int s = 0; s < P * P; s++) sc[s] = pcore::separation_cache_load(&hcache[kC * s]);
-      const int npc = pcore::overlap_pieces_cached(sa, pa, sb, pb, pc, kMaxPairs, sc, P);
+      int npc;
+      if (warm && warm_slots) {
+        // warm caches: not trusted at a run's start (shapes may have been redefined since they were
+        // written), rebuilt there and kept even in setup (a cache never changes a result)
+        double *hwarm = &hcache[kC];
+        pcore::WarmCache wc = update_history ? pcore::warm_cache_load(hwarm) : pcore::WarmCache{};
+        npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeFirst, true>(sa, pa, sb, pb, pc, kMaxPairs, sc,
+                                                                               P, &wc);
+        pcore::warm_cache_store(wc, hwarm);
+        warm_hits += wc.hit;
+      } else
+        npc = pcore::overlap_pieces_cached(sa, pa, sb, pb, pc, kMaxPairs, sc, P);
       if (update_history)
         for (int s = 0; s < P * P; s++) pcore::separation_cache_store(sc[s], &hcache[kC * s]);
 
@@ -293,6 +308,8 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
   }
 
   tally_dissipation(power_loss, update_history);
+  pvector[2] = double(warm_hits);
+  pvector[3] = double(records.size());
 
   contacts.step = update->ntimestep;
   contacts.n = (int) records.size();
@@ -310,12 +327,18 @@ void PairPolyhedronVolume::settings(int narg, char **arg)
     error->all(FLERR, "pair_style polyhedron/volume: atom style is '{}', not polyhedron; use 'atom_style "
                "polyhedron' (after plugin load polyhedronplugin.so)", atom->atom_style);
   energy_form = limit_damping = 0;
+  warm = 1;
   for (int k = 0; k < narg; k++) {
     if (strcmp(arg[k], "energy") == 0) energy_form = 1;
     else if (strcmp(arg[k], "limit_damping") == 0) limit_damping = 1;
-    else
+    else if (strcmp(arg[k], "warm") == 0) {
+      const char *val = k + 1 < narg ? arg[++k] : "";
+      if (strcmp(val, "yes") == 0) warm = 1;
+      else if (strcmp(val, "no") == 0) warm = 0;
+      else error->all(FLERR, "pair_style polyhedron/volume: keyword warm takes yes or no, not '{}'", val);
+    } else
       error->all(FLERR, "pair_style polyhedron/volume: unknown keyword '{}'; valid keywords: energy, "
-                 "limit_damping", arg[k]);
+                 "limit_damping, warm yes|no", arg[k]);
   }
 }
 
@@ -439,8 +462,12 @@ void PairPolyhedronVolume::init_style()
                "{} since the first run; the contact history cannot be resized: define the pair style "
                "again (pair_style polyhedron/volume ...) after changing shapes", npiece_max, pmax);
   npiece_max = pmax;
-  // per piece pair: the law's history (list orientation), then the kernel's separation cache (A, B)
-  dnum = npiece_max * npiece_max * (H + kC);
+  // per piece pair: the law's history (list orientation), then the kernel's separation cache (A, B);
+  // when every shape is convex (one piece pair) also its warm cache (A, B), whether warm is on or not,
+  // so that the record's size never depends on a setting (a restart read by a deck that redefines the
+  // pair style must find the same layout). Compounds keep none (15 values per piece pair).
+  warm_slots = npiece_max == 1;
+  dnum = npiece_max * npiece_max * (H + kC) + (warm_slots ? kW : 0);
 
   int irequest = neighbor->request(this, instance_me);
   neighbor->requests[irequest]->size = 1;
@@ -576,12 +603,13 @@ void PairPolyhedronVolume::read_restart(FILE *fp)
 
 // The contact history layout goes into the restart with limit_damping (bits 8+), so that a restart of
 // another layout stops with a message instead of unpacking misaligned history values. Files before
-// layout 2 hold 0 there. Layout 2: per piece pair kLawHistory values + a separation cache.
-static constexpr int kHistoryLayout = 2;
+// layout 2 hold 0 there. Layout 2: per piece pair kLawHistory values + a separation cache. Layout 3:
+// the same + one warm cache when every shape is convex. Bit 4: warm.
+static constexpr int kHistoryLayout = 3;
 
 void PairPolyhedronVolume::write_restart_settings(FILE *fp)
 {
-  const int packed = limit_damping | (kHistoryLayout << 8);
+  const int packed = limit_damping | (warm ? 16 : 0) | (kHistoryLayout << 8);
   fwrite(&energy_form, sizeof(int), 1, fp);
   fwrite(&packed, sizeof(int), 1, fp);
 }
@@ -595,16 +623,19 @@ void PairPolyhedronVolume::read_restart_settings(FILE *fp)
   MPI_Bcast(&energy_form, 1, MPI_INT, 0, world);
   MPI_Bcast(&limit_damping, 1, MPI_INT, 0, world);
   const int layout = limit_damping >> 8;
-  limit_damping &= 0xff;
+  warm = (limit_damping >> 4) & 1;
+  limit_damping &= 1;
   if (layout != kHistoryLayout)
     error->all(FLERR, "pair_style polyhedron/volume: the restart file stores the contact history in layout "
                "{} (written by an older POLYHEDRON), this version reads layout {} (the law's history and a "
-               "separation cache per piece pair); continue from a data file (write_data) or with the "
-               "version that wrote it", layout, kHistoryLayout);
+               "separation cache per piece pair, and a warm cache when every shape is convex); continue "
+               "from a data file (write_data) or with the version that wrote it", layout, kHistoryLayout);
 }
 
 // pvector (compute pair): this rank's dissipation rate of the evaluation, and its time integral (the
-// setup evaluation at a run's start adds nothing: it does not advance the springs either)
+// setup evaluation at a run's start adds nothing: it does not advance the springs either); compute()
+// adds [2] the touching pairs served by their warm caches and [3] the touching pairs (both summed
+// over ranks by compute pair)
 void PairPolyhedronVolume::tally_dissipation(double power_loss, bool advance)
 {
   if (advance) dissipated += dt * power_loss;

@@ -1,4 +1,4 @@
-/* pair_style polyhedron/volume [energy] [limit_damping]
+/* pair_style polyhedron/volume [energy] [limit_damping] [warm yes|no]
    pair_coeff I J kv KV e E mu MU [kt RATIO | nu NU]
 
    Overlap-volume contact model of rigid polyhedral particles (SPEC §1.3, §5). Geometry:
@@ -12,7 +12,9 @@
    list-j, slot (piece of list-i)*P + (piece of list-j)), so the neighbour fix's hand-over to the
    partner atom (negate + transpose: transfer_history) keeps it valid. The law always sees body
    A = the lower atom tag (SPEC §5 determinism), so the style negates and transposes on the fly
-   when list-j has the lower tag. */
+   when list-j has the lower tag. When every shape is convex the record ends with a pcore::WarmCache
+   (A, B orientation): with warm (default yes) the classification of a touching pair, reused while the
+   motion since then cannot have changed it (overlap_warm.h; the same bits, cheaper). */
 #ifdef PAIR_CLASS
 // clang-format off
 PairStyle(polyhedron/volume,PairPolyhedronVolume);
@@ -60,6 +62,8 @@ class PairPolyhedronVolume : public Pair {
 
  protected:
   int energy_form, limit_damping;
+  int warm;                            // use the warm caches (setting; the /kk style carries them only)
+  int warm_slots;                      // the history has a warm cache (every shape convex)
   double **kv, **rest, **mu, **ktr;    // per type pair; rest = restitution e
   double dt;
   double dissipated;                   // this rank's share of the energy the contacts took out (J)

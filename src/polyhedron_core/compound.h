@@ -20,14 +20,19 @@ PCORE_FN bool supported_pair(int kind_a, int kind_b) {
 
 namespace detail {
 // B's pose in A's frame (rotation r, offset x); false when the bounding spheres are apart.
-PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, Mat3& r, Vec3& x) {
+// q: the relative quaternion r is made from.
+PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, Mat3& r, Vec3& x,
+                               Quat& q) {
   const Vec3 dx = pb.x - pa.x;
   const double rs = A.radius + B.radius;
   if (dot(dx, dx) > rs * rs) return false;
-  Quat q;
   to_frame_of_a(pa, pb, q, x);
   r = quat_to_matrix(q);
   return true;
+}
+PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, Mat3& r, Vec3& x) {
+  Quat q;
+  return shape_pair_frame(A, pa, B, pb, r, x, q);
 }
 }  // namespace detail
 
@@ -39,9 +44,12 @@ PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, c
 // kPath = detail::kPathEdgeOnly: the edge kernel alone (no clipper compiled in); returns -1 when a piece
 // pair is not in general position for it (out and cache then hold partial results: discard them and
 // run the default path on the same inputs).
-template <int kPath = detail::kPathEdgeFirst>
+// kWarm: warm (with cache: a WarmCache per piece pair, same indexing, zero-initialised like cache) lets
+// a touching piece pair whose classification cannot have changed skip it (overlap_warm.h): the same
+// results, cheaper in a settled packing.
+template <int kPath = detail::kPathEdgeFirst, bool kWarm = false>
 PCORE_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out,
-                                   int max_out, SeparationCache* cache, int stride) {
+                                   int max_out, SeparationCache* cache, int stride, WarmCache* warm = nullptr) {
   if (!supported_pair(A.kind, B.kind) || max_out <= 0) return 0;
   if (A.kind == SHAPE_SPHERE) {
     const Contact c = overlap_sphere_sphere(A.sphere_radius, pa.x, B.sphere_radius, pb.x);
@@ -53,13 +61,17 @@ PCORE_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& 
   }
   Mat3 r;
   Vec3 x;
-  if (!detail::shape_pair_frame(A, pa, B, pb, r, x)) return 0;
+  Quat q;
+  if (!detail::shape_pair_frame(A, pa, B, pb, r, x, q)) return 0;
   const Mat3 ra = quat_to_matrix(pa.q);
   int n = 0;
   for (int k = 0; k < A.npieces; ++k)
     for (int l = 0; l < B.npieces; ++l) {
       Contact c;
-      if (cache) detail::overlap_core_cached<kPath>(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l]);
+      if (kWarm && cache)
+        detail::overlap_core_cached<kPath, true>(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l],
+                                                 &warm[k * stride + l], &q);
+      else if (cache) detail::overlap_core_cached<kPath>(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l]);
       else detail::overlap_core<true, kPath>(A.piece[k], B.piece[l], r, x, c);
       if (kPath == detail::kPathEdgeOnly && c.overlap < 0) return -1;
       if (!c.overlap) continue;

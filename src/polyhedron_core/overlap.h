@@ -462,19 +462,23 @@ PCORE_FN PCORE_KERNEL_INLINE void contact_from_boundary(const VolumeAcc& acc, do
 }  // namespace detail
 }  // namespace pcore
 #include "polyhedron_core/overlap_edges.h"  // the edge kernel tried first (reads PairFrame, the helpers above)
+#include "polyhedron_core/overlap_warm.h"   // temporal coherence of touching pairs (reads the edge kernel)
 namespace pcore {
 namespace detail {
 
 // The kernel. kFull: everything of Contact; else only the volume (out.volume). kPath: OverlapPath.
+// kWarm: warm (with q_rel, the quaternion r was made from) receives the classification of a touching
+// pair that took the edge kernel (overlap_warm.h), or margin 0.
 //  1-3. prefilter_separates (bounding spheres, planes against spheres, a support plane);
 //  4. coplanar pairs among candidates; classification tables of all vertices against the other body's
 //     candidate planes (a full support-plane test on the way); in general position the edge kernel
 //     (overlap_edges.h, 4d), else (or when it gives up) clipping of the faces that survive by the
 //     planes that cut them, most separating plane first; moments.
-template <bool kFull, int kPath = kPathEdgeFirst>
+template <bool kFull, int kPath = kPathEdgeFirst, bool kWarm = false>
 PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, const Vec3& t, Contact& out,
-                           int* sep = nullptr) {
+                           int* sep = nullptr, WarmCache* warm = nullptr, const Quat* q_rel = nullptr) {
   out = contact_zero();
+  if (kWarm) warm->margin = 0.0;
   Prefilter pf;
   if (prefilter_separates(A, B, r, t, pf, sep)) return;
   const double rs = A.radius + B.radius;
@@ -622,8 +626,11 @@ PCORE_FN void overlap_core(const Convex& A, const Convex& B, const Mat3& r, cons
   // (overlap_edges.h); it gives up when its combinatorial check fails, and the clipping below runs.
   CoreScratch scratch;
   if (kPath != kPathClipOnly) {
-    if (!any_near && !npc && overlap_edges<kFull>(A, B, P, cand_a, live_a, alive_a, alive_b, rs, out, scratch.edge))
+    if (!any_near && !npc && overlap_edges<kFull>(A, B, P, cand_a, live_a, alive_a, alive_b, rs, out, scratch.edge)) {
+      if (kWarm && out.overlap == 1)
+        warm_cache_build(A, B, *q_rel, r, t, P, cand_a, cand_b, live_a, alive_a, alive_b, tau, *warm);
       return;
+    }
     if (kPath == kPathEdgeOnly) {
       out.overlap = -1;
       return;
@@ -862,14 +869,20 @@ PCORE_FN bool cache_separates(const Convex& A, const Convex& B, const Mat3& r, c
 // is searched and kept (not when the bounding spheres are apart: the kernel's first test rejects such
 // a pair anyway, and a compound's piece pairs are often so). out is in A's frame (as overlap_core's).
 // kPath: overlap_core's (kPathEdgeOnly: out.overlap = -1 for a pair left to the default path).
-template <int kPath = kPathEdgeFirst>
+// kWarm: warm (the pair's WarmCache, with q_rel: r's quaternion) is tried before the full kernel and
+// rebuilt by it (overlap_warm.h); the results are the same bits either way.
+template <int kPath = kPathEdgeFirst, bool kWarm = false>
 PCORE_FN void overlap_core_cached(const Convex& A, const Convex& B, const Mat3& r, const Vec3& x, Contact& out,
-                                  SeparationCache& cache) {
+                                  SeparationCache& cache, WarmCache* warm = nullptr, const Quat* q_rel = nullptr) {
+  if (kWarm) warm->hit = 0;
   if (cache_separates(A, B, r, x, cache)) {
     out = contact_zero();
     return;
   }
-  overlap_core<true, kPath>(A, B, r, x, out, &cache.plane);
+  // kWarm: a touching pair whose classification cannot have changed skips it (the same bits)
+  const bool hit = kWarm && overlap_core_warm<true>(A, B, *q_rel, r, x, out, *warm, &cache.plane);
+  if (kWarm) warm->hit = hit;
+  if (!hit) overlap_core<true, kPath, kWarm>(A, B, r, x, out, &cache.plane, warm, q_rel);
   cache.axis = {0.0, 0.0, 0.0};
   const double rs = A.radius + B.radius;
   if (!out.overlap && cache.plane == 0 && dot(x, x) <= rs * rs) cache.axis = find_edge_axis(A, B, r, x);

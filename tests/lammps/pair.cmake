@@ -22,7 +22,13 @@ deck_test(lammps.pair_restart ARGS
   --identical STATE --expect "restoring pair style polyhedron/volume from restart"
   --expect "All restart file peratom fix info was re-assigned"
   -- -in ${DECKS}/pair_restart.in ${VARS})
+# warm caches change the cost, never the result: warm yes and no give identical states (falling,
+# colliding and settled cubes), and the settled bed is served mostly by the caches
+deck_test(lammps.pair_warm_same ARGS --identical STATE --expect "^WARM_SHARE_OK$"
+  -- -in ${DECKS}/pair_warm.in ${VARS})
 if(LAMMPS_WITH_MPI)
+  deck_test(lammps.pair_warm_same_np2 LABELS mpi ARGS --np 2 --identical STATE --expect "^WARM_SHARE_OK$"
+    -- -in ${DECKS}/pair_warm.in ${VARS})
   deck_test(lammps.pair_bed_np2 LABELS mpi ARGS --np 2 ${PAIR_BED_EXPECT} -- -in ${DECKS}/pair_bed.in ${VARS})
   deck_test(lammps.pair_bed_np4 LABELS mpi ARGS --np 4 ${PAIR_BED_EXPECT} -- -in ${DECKS}/pair_bed.in ${VARS})
   deck_test(lammps.pair_compound_np2 LABELS mpi ARGS --np 2 ${PAIR_COMPOUND_EXPECT} -- -in ${DECKS}/pair_compound.in ${VARS})
@@ -39,7 +45,8 @@ deck_test(lammps.pair_timestep_warning ARGS
 # bad input (SPEC 4): "case|expected message regex" (no semicolons)
 set(PAIR_BAD_CASES
   "not_polyhedron|pair_style polyhedron/volume: atom style is 'atomic', not polyhedron. use 'atom_style polyhedron'"
-  "style_keyword|pair_style polyhedron/volume: unknown keyword 'junk'. valid keywords: energy, limit_damping"
+  "style_keyword|pair_style polyhedron/volume: unknown keyword 'junk'. valid keywords: energy, limit_damping, warm yes.no"
+  "warm_value|pair_style polyhedron/volume: keyword warm takes yes or no, not 'maybe'"
   "kv_zero|pair_coeff polyhedron/volume: kv must be positive, got 0"
   "e_range|pair_coeff polyhedron/volume: e \\(restitution\\) must be in \\(0,1., got 1\\.5"
   "e_zero|pair_coeff polyhedron/volume: e \\(restitution\\) must be in \\(0,1., got 0"
