@@ -14,9 +14,9 @@
 // minus 3 tau (tau = 64u (r_A + r_B); the rounding of a computed distance then and now, and of the two
 // rotation matrices, is below ~100u (r_A + r_B), so every |d| stays above tau), and the near-parallel reserve of step 4e as a length. A distance (r n_g).(v - t) - d_g of A's
 // vertex against B's plane g, or n_f.(r v + t) - d_f of B's vertex against A's plane f, moves by at
-// most |r - r0| (r_A + r_B + |t|) + 2 |t - t0| when the pose goes from (r0, t0) to (r, t), and
-// |r(q) - r(q0)|_2 <= 4 |q - q0| |q + q0| (quat_to_matrix is a quadratic form in q; each of its four
-// parts is bounded by |a||b|). While that bound is below m, every classification bit, every near
+// most |r - r0| (r_A + r_B + |t|) + |r0| |t - t0| when the pose goes from (r0, t0) to (r, t), and
+// |r(q) - r(q0)|_2 <= |q - q0| |q + q0| (quat_to_matrix(q) is v -> q v q*, so r(q) - r(q0) is
+// v -> (a v b* + b v a*) / 2 with a = q - q0, b = q + q0, and |a v b*| = |a| |v| |b|; |r0| = |q0|^2). While that bound is below m, every classification bit, every near
 // bit (all |d| stay > tau) and the 4e decision are the same as a fresh classification would give.
 // The prefilter's decisions are in the margin too (bounding spheres rs - |t|; every plane against the
 // other's sphere, |s -+ r|; for every plane of A the depth of B's deepest vertex, since any of them
@@ -78,10 +78,11 @@ PCORE_FN double quat_dist(const Quat& a, const Quat& b) {
 // Upper bound on how far any classified distance can have moved since the cache's pose (see above).
 PCORE_FN double warm_motion_bound(const Convex& A, const Convex& B, const Quat& q, const Vec3& t, const WarmCache& w) {
   const Quat qs{q.w + w.q.w, q.x + w.q.x, q.y + w.q.y, q.z + w.q.z};
-  const double dr = 4.0 * quat_dist(q, w.q) * std::sqrt(qs.w * qs.w + qs.x * qs.x + qs.y * qs.y + qs.z * qs.z);
+  const double dr = quat_dist(q, w.q) * std::sqrt(qs.w * qs.w + qs.x * qs.x + qs.y * qs.y + qs.z * qs.z);
+  const double n0 = w.q.w * w.q.w + w.q.x * w.q.x + w.q.y * w.q.y + w.q.z * w.q.z;  // |r0| = |q0|^2
   const Vec3 dt = t - w.t;
   // (1 + 1e-9): the bound's own rounding
-  return (dr * (A.radius + B.radius + norm(t)) + 2.0 * norm(dt)) * (1.0 + 1e-9);
+  return (dr * (A.radius + B.radius + norm(t)) + (n0 > 1.0 ? n0 : 1.0) * norm(dt)) * (1.0 + 1e-9);
 }
 
 // The smallest |signed distance| of the points p[0..np) from the planes of mask: classify's rows when
@@ -135,9 +136,9 @@ PCORE_FN void warm_cache_build(const Convex& A, const Convex& B, const Quat& q, 
     const double sf = plane_dist(A.n[f], A.d[f], t);
     const double e = std::fabs(sf - rb) < std::fabs(sf + rb) ? std::fabs(sf - rb) : std::fabs(sf + rb);
     pmin = e < pmin ? e : pmin;
-    double deep = INFINITY;
+    double deep = INFINITY;  // (P.wb: all of B's vertices, moved by overlap_core)
     for (int j = 0; j < B.nv; ++j) {
-      const double d = plane_dist(A.n[f], A.d[f], body_to_a_m(B.v[j], r, t));
+      const double d = plane_dist(A.n[f], A.d[f], P.wb[j]);
       deep = d < deep ? d : deep;
     }
     pmin = -deep < pmin ? -deep : pmin;
