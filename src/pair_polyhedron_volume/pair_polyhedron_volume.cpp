@@ -81,7 +81,8 @@ PairPolyhedronVolume::PairPolyhedronVolume(LAMMPS *lmp) :
   single_extra = 6;
   svector = new double[6];
   // compute pair polyhedron/volume: [1] the rate at which the contacts take kinetic energy out (W; damping
-  // and tangential forces, pcore::LawResult::power_loss), [2] its time integral since the style was defined
+  // and tangential forces, pcore::LawResult::power_loss), [2] its time integral since the style was defined,
+  // [3] touching pairs served by their warm caches, [4] touching pairs (of the last evaluation)
   nextra = 4;
   pvector = new double[4];
   pvector[0] = pvector[1] = pvector[2] = pvector[3] = 0.0;

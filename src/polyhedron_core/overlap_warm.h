@@ -70,19 +70,13 @@ PCORE_FN void warm_cache_store(const WarmCache& w, double* h) {
 
 namespace detail {
 
-PCORE_FN double quat_dist(const Quat& a, const Quat& b) {
-  const double dw = a.w - b.w, dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-  return std::sqrt(dw * dw + dx * dx + dy * dy + dz * dz);
-}
-
 // Upper bound on how far any classified distance can have moved since the cache's pose (see above).
 PCORE_FN double warm_motion_bound(const Convex& A, const Convex& B, const Quat& q, const Vec3& t, const WarmCache& w) {
-  const Quat qs{q.w + w.q.w, q.x + w.q.x, q.y + w.q.y, q.z + w.q.z};
-  const double dr = quat_dist(q, w.q) * std::sqrt(qs.w * qs.w + qs.x * qs.x + qs.y * qs.y + qs.z * qs.z);
-  const double n0 = w.q.w * w.q.w + w.q.x * w.q.x + w.q.y * w.q.y + w.q.z * w.q.z;  // |r0| = |q0|^2
-  const Vec3 dt = t - w.t;
+  const Quat qd{q.w - w.q.w, q.x - w.q.x, q.y - w.q.y, q.z - w.q.z}, qs{q.w + w.q.w, q.x + w.q.x, q.y + w.q.y, q.z + w.q.z};
+  const double dr = std::sqrt(quat_norm2(qd) * quat_norm2(qs));
+  const double n0 = quat_norm2(w.q);  // |r0| = |q0|^2
   // (1 + 1e-9): the bound's own rounding
-  return (dr * (A.radius + B.radius + norm(t)) + (n0 > 1.0 ? n0 : 1.0) * norm(dt)) * (1.0 + 1e-9);
+  return (dr * (A.radius + B.radius + norm(t)) + (n0 > 1.0 ? n0 : 1.0) * norm(t - w.t)) * (1.0 + 1e-9);
 }
 
 // The smallest |signed distance| of the points p[0..np) from the planes of mask: classify's rows when
@@ -127,14 +121,12 @@ PCORE_FN void warm_cache_build(const Convex& A, const Convex& B, const Quat& q, 
   const double ra = A.radius, rb = B.radius;
   double pmin = ra + rb - norm(t);
   const Vec3 tb = -mat_mul_t(r, t);
-  for (int g = 0; g < B.nf; ++g) {
-    const double sg = plane_dist(B.n[g], B.d[g], tb);
-    const double e = std::fabs(sg - ra) < std::fabs(sg + ra) ? std::fabs(sg - ra) : std::fabs(sg + ra);
+  for (int g = 0; g < B.nf; ++g) {  // distance of s from the thresholds -r_A and r_A: ||s| - r_A|
+    const double e = std::fabs(std::fabs(plane_dist(B.n[g], B.d[g], tb)) - ra);
     pmin = e < pmin ? e : pmin;
   }
   for (int f = 0; f < A.nf; ++f) {
-    const double sf = plane_dist(A.n[f], A.d[f], t);
-    const double e = std::fabs(sf - rb) < std::fabs(sf + rb) ? std::fabs(sf - rb) : std::fabs(sf + rb);
+    const double e = std::fabs(std::fabs(plane_dist(A.n[f], A.d[f], t)) - rb);
     pmin = e < pmin ? e : pmin;
     double deep = INFINITY;  // (P.wb: all of B's vertices, moved by overlap_core)
     for (int j = 0; j < B.nv; ++j) {
@@ -187,6 +179,8 @@ PCORE_FN bool overlap_core_warm(const Convex& A, const Convex& B, const Quat& q,
     P.nb[g] = mat_mul(r, B.n[g]);
     P.db[g] = B.d[g] + dot(P.nb[g], t);
   }
+  // the inv vertices' bits as classify gives them, the others all set (their edges have no piece);
+  // written out, not through a helper: gcc's code for a shared helper cost ~40 Ir more per pair
   for (int i = 0; i < A.nv; ++i) {
     unsigned o = ~0u;
     if ((w.inv_a >> i) & 1u) {

@@ -34,8 +34,9 @@ PCORE_FN Quat quat_mul(const Quat& a, const Quat& b) {
 }
 PCORE_FN Quat operator*(const Quat& a, const Quat& b) { return quat_mul(a, b); }
 PCORE_FN Quat conj(const Quat& q) { return {q.w, -q.x, -q.y, -q.z}; }
+PCORE_FN double quat_norm2(const Quat& q) { return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z; }
 PCORE_FN Quat normalise(const Quat& q) {
-  const double s = 1.0 / std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  const double s = 1.0 / std::sqrt(quat_norm2(q));
   return {q.w * s, q.x * s, q.y * s, q.z * s};
 }
 PCORE_FN Quat normalize(const Quat& q) { return normalise(q); }
