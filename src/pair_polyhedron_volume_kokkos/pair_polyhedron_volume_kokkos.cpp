@@ -53,6 +53,9 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::candidates(c
       if (final) {
         touch(i, jj) = 0;
         if (update_history) zero_history(i, jj);
+        else if (warm_slots)    // the CPU style's rule: an outdated warm cache must not survive a setup
+          for (int k = 0; k < pcore::kWarmCacheDoubles; k++)
+            hist(i, dnum * jj + H + pcore::kSeparationCacheDoubles + k) = 0.0;
       }
       continue;
     }
@@ -96,17 +99,27 @@ KOKKOS_INLINE_FUNCTION int PairPolyhedronVolumeKernel<DeviceType>::screen(const 
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
-template <int MAXPC>
+template <int MAXPC, bool kWarm>
 KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const int c, EV_FLOAT &ev) const
 {
+  static_assert(!kWarm || MAXPC == 1, "warm caches are kept for convex shapes only");
   const PairSlot ps = slot_of(c);
   if (record) rec(rec_base + c, 2) = 0.0;    // V = 0 marks "no contact" for the host copy
   const pcore::Pose pa = pose_of(ps.a), pb = pose_of(ps.b);
   pcore::PieceContact pc[MAXPC];
   pcore::SeparationCache sc[MAXPC];
   load_caches(ps, sc);
-  const int npc = pcore::overlap_pieces_cached(shape_of(ps.a), pa, shape_of(ps.b), pb, pc, MAXPC, sc, P);
+  int npc, hit = 0;
+  if (kWarm) {
+    pcore::WarmCache wc = load_warm(ps);
+    npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeFirst, true>(shape_of(ps.a), pa, shape_of(ps.b), pb, pc,
+                                                                           MAXPC, sc, P, &wc);
+    store_warm(ps, wc);    // also in setup, as the CPU style (a cache never changes a result)
+    hit = wc.hit;
+  } else
+    npc = pcore::overlap_pieces_cached(shape_of(ps.a), pa, shape_of(ps.b), pb, pc, MAXPC, sc, P);
   if (update_history) store_caches(ps, sc);
+  if (count_stats) stat(rec_base + c) = (npc > 0 ? 1 : 0) | (hit ? 2 : 0);
   apply(c, ps, pa, pb, pc, npc, ev);
 }
 
@@ -118,16 +131,25 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const i
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
+template <bool kWarm>
 KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::geometry_pass(const int c) const
 {
   const PairSlot ps = slot_of(c);
   pcore::PieceContact pc[1];
   pcore::SeparationCache sc[1];
   load_caches(ps, sc);
-  const int npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeOnly>(shape_of(ps.a), pose_of(ps.a),
-                                                                              shape_of(ps.b), pose_of(ps.b), pc, 1,
-                                                                              sc, P);
+  int npc, hit = 0;
+  if (kWarm) {
+    pcore::WarmCache wc = load_warm(ps);
+    npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeOnly, true>(shape_of(ps.a), pose_of(ps.a), shape_of(ps.b),
+                                                                          pose_of(ps.b), pc, 1, sc, P, &wc);
+    if (npc >= 0) store_warm(ps, wc);    // a deferred pair: the full kernel decides, from the same history
+    hit = wc.hit;
+  } else
+    npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeOnly>(shape_of(ps.a), pose_of(ps.a), shape_of(ps.b),
+                                                                    pose_of(ps.b), pc, 1, sc, P);
   defer(c) = npc < 0;
+  if (count_stats) stat(c) = npc > 0 ? (1 | (hit ? 2 : 0)) : 0;    // a deferred pair: counted in its full pass
   if (npc < 0) return;
   if (update_history) store_caches(ps, sc);
   if (npc == 0) {
@@ -302,6 +324,13 @@ PairPolyhedronVolumeKokkos<DeviceType>::PairPolyhedronVolumeKokkos(LAMMPS *lmp) 
   // The default stays fused until the split is measured faster on a GPU (docs/dev/kokkos.md).
   const char *sp = getenv("POLYHEDRON_KK_SPLIT");
   split_on = (sp && sp[0] >= '0' && sp[0] <= '3') ? sp[0] - '0' : 0;
+  // the warm-cache kernels (pair_style ... warm yes, every shape convex): on host backends by default;
+  // on a GPU only with POLYHEDRON_KK_WARM=1 until measured there (a second, larger kernel: its
+  // registers and local memory decide, docs/dev/kokkos.md); POLYHEDRON_KK_WARM=0: off everywhere.
+  // Results are the same either way.
+  const char *wm = getenv("POLYHEDRON_KK_WARM");
+  warm_env = (wm && (wm[0] == '0' || wm[0] == '1')) ? wm[0] - '0' : -1;
+  count_stats = 0;
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
   execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
@@ -360,6 +389,10 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::init_st
     if (strncmp(modify->fix[k]->style, "heat/polyhedron", 15) == 0) want_records = 1;
   for (int k = 0; k < modify->ncompute; k++)
     if (strncmp(modify->compute[k]->style, "polyhedron/", 11) == 0) want_records = 1;
+  // compute pair reads pvector: count the touching pairs and warm hits then (a reduction per step)
+  count_stats = 0;
+  for (int k = 0; k < modify->ncompute; k++)
+    if (strcmp(modify->compute[k]->style, "pair") == 0) count_stats = 1;
   params_dirty = 1;
   rec_step = -1;
 }
@@ -474,6 +507,9 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
   k.eflag_atom = eflag_atom;
   k.vflag_atom = vflag_atom;
   k.record = want_records;
+  k.warm_slots = warm_slots;
+  k.count_stats = count_stats;
+  const bool warm_kk = warm && warm_slots && (warm_env == 1 || (warm_env < 0 && execution_space == Host));
 
   // kernel 1: candidates (rerun once with a larger buffer when they do not fit)
   const int inum = list->inum;
@@ -519,6 +555,10 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
                                                                      ncand + ncand / 4 + 16, kPPVRecord);
   k.rec = d_rec;
   k.rec_base = 0;
+  if (count_stats) {    // a row per candidate, and per deferred pair of the split (at most as many again)
+    if ((int) d_stat.extent(0) < 2 * ncand) d_stat = Kokkos::View<int *, DeviceType>("polyhedron/volume/kk:stat", 2 * ncand + 32);
+    k.stat = d_stat;
+  }
 
   // kernel 3: the pairs. Convex shapes with split_on: split into the geometry kernel (the core's edge kernel
   // alone, no clipper, law or atomics in it: fewer registers, more resident warps) and the law kernel,
@@ -538,11 +578,19 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
     k.geom = d_geom;
     // register cap of the geometry kernel (nvcc takes ~255 without one): split_on 1 = at most 128
     // (LaunchBounds<128, 4>), 3 = 170 (<128, 3>), 2 = none
-    if (split_on == 2)
+    if (split_on == 2 && warm_kk)
+      Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeomWarm>(0, ncand), k);
+    else if (split_on == 2)
       Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeom>(0, ncand), k);
+    else if (split_on == 3 && warm_kk)
+      Kokkos::parallel_for(
+          Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeomWarm, Kokkos::LaunchBounds<128, 3>>(0, ncand), k);
     else if (split_on == 3)
       Kokkos::parallel_for(
           Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeom, Kokkos::LaunchBounds<128, 3>>(0, ncand), k);
+    else if (warm_kk)
+      Kokkos::parallel_for(
+          Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeomWarm, Kokkos::LaunchBounds<128, 4>>(0, ncand), k);
     else
       Kokkos::parallel_for(
           Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeom, Kokkos::LaunchBounds<128, 4>>(0, ncand), k);
@@ -565,12 +613,17 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
       k2.rec = d_rec;
       k2.rec_base = ncand;
       EV_FLOAT ev2;
-      Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagConvex>(0, ndefer), k2, ev2);
+      if (warm_kk)
+        Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagConvexWarm>(0, ndefer), k2, ev2);
+      else
+        Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagConvex>(0, ndefer), k2, ev2);
       ev += ev2;
     }
   } else if (ncand > 0 && npiece_max == 1 && launch_bounded)
     Kokkos::parallel_reduce(
         Kokkos::RangePolicy<DeviceType, typename K::TagConvex, Kokkos::LaunchBounds<128, 4>>(0, ncand), k, ev);
+  else if (ncand > 0 && npiece_max == 1 && warm_kk)
+    Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagConvexWarm>(0, ncand), k, ev);
   else if (ncand > 0 && npiece_max == 1)
     Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagConvex>(0, ncand), k, ev);
   else if (ncand > 0)
@@ -581,6 +634,18 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
 
   if (eflag_global) eng_vdwl += ev.evdwl;
   tally_dissipation(ev.ecoul, k.update_history != 0);
+  // [2] touching pairs served by their warm caches, [3] touching pairs (as the CPU style)
+  pvector[2] = pvector[3] = 0.0;
+  if (count_stats && nrec > 0) {
+    auto st = d_stat;
+    long long both = 0;    // touching + hits * 2^32 (one sum: Kokkos 3.4 reduces one value per launch)
+    Kokkos::parallel_reduce(
+        Kokkos::RangePolicy<DeviceType>(0, nrec),
+        KOKKOS_LAMBDA(const int r, long long &sum) { sum += (st(r) & 1) + ((long long) ((st(r) >> 1) & 1) << 32); },
+        both);
+    pvector[2] = double(both >> 32);
+    pvector[3] = double(both & 0xffffffffLL);
+  }
   if (vflag_global)
     for (int m = 0; m < 6; m++) virial[m] += ev.v[m];
   if (eflag_atom) {

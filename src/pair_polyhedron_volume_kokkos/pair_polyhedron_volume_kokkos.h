@@ -78,6 +78,7 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   Kokkos::View<int *, DeviceType> defer;                    // [pair]: 1 = left by the edge pass (split)
   Kokkos::View<int *[2], DeviceType> deferred;              // (i, jj) of those, for the full pass
   Kokkos::View<double *[pcore::kContactDoubles], DeviceType> geom;    // [pair]: the Contact (split; V = 0: none)
+  Kokkos::View<int *, DeviceType> stat;    // [row] (count_stats): bit 0 touching, bit 1 from its warm cache
   Kokkos::View<const pcore::Shape *, DeviceType> shape;    // the atom style's table
   Kokkos::View<const int *, DeviceType> type_shape;
   Kokkos::View<const pcore::LawParams **, DeviceType> law;  // [itype][jtype]
@@ -89,6 +90,8 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
 
   int P, dnum, nlocal, newton_pair, update_history, record, eflag_global, vflag_global, eflag_atom,
       vflag_atom;
+  int warm_slots;     // the history ends with a warm cache (P = 1), whether the warm kernels run or not
+  int count_stats;    // write stat(row) (a compute pair wants the touching and warm-hit counts)
   int rec_base;    // row of rec for pair 0 of this launch (the full pass of the split writes after the edge pass)
   double dt_law;
 
@@ -112,13 +115,15 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
     offset++;
   }
   // one candidate pair; MAXPC = room for piece-pair contacts (1 when every shape is convex: the
-  // kernel's local-memory stack shrinks by the 63 unused PieceContact entries, ~9.6 KB per thread)
-  template <int MAXPC> KOKKOS_INLINE_FUNCTION void pair(const int c, EV_FLOAT &ev) const;
+  // kernel's local-memory stack shrinks by the 63 unused PieceContact entries, ~9.6 KB per thread).
+  // kWarm (MAXPC = 1): the pair's warm cache is tried first (pcore's overlap_warm.h: the same bits as
+  // without it, cheaper for a touching pair whose classification cannot have changed), as the CPU style
+  template <int MAXPC, bool kWarm = false> KOKKOS_INLINE_FUNCTION void pair(const int c, EV_FLOAT &ev) const;
   // the split convex path: geometry_pass() (the core's edge kernel alone: a kernel without the clipper,
   // the law or the atomics, so far fewer registers) writes the contact to geom; law_pass() applies the
   // law to it; a pair geometry_pass() cannot take (not in general position) is marked in defer and runs
   // through pair<1> afterwards. Same results as pair<1> on every pair.
-  KOKKOS_INLINE_FUNCTION void geometry_pass(const int c) const;
+  template <bool kWarm> KOKKOS_INLINE_FUNCTION void geometry_pass(const int c) const;
   KOKKOS_INLINE_FUNCTION void law_pass(const int c, EV_FLOAT &ev) const;
   struct PairSlot;
   KOKKOS_INLINE_FUNCTION void apply(const int c, const PairSlot &ps, const pcore::Pose &pa, const pcore::Pose &pb,
@@ -127,12 +132,16 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   struct TagPieces {};
   struct TagConvexGeom {};
   struct TagConvexLaw {};
+  struct TagConvexWarm {};
+  struct TagConvexGeomWarm {};
   KOKKOS_INLINE_FUNCTION void operator()(TagConvex, const int c, EV_FLOAT &ev) const { pair<1>(c, ev); }
+  KOKKOS_INLINE_FUNCTION void operator()(TagConvexWarm, const int c, EV_FLOAT &ev) const { pair<1, true>(c, ev); }
   KOKKOS_INLINE_FUNCTION void operator()(TagPieces, const int c, EV_FLOAT &ev) const
   {
     pair<pcore::kMaxPieces * pcore::kMaxPieces>(c, ev);
   }
-  KOKKOS_INLINE_FUNCTION void operator()(TagConvexGeom, const int c) const { geometry_pass(c); }
+  KOKKOS_INLINE_FUNCTION void operator()(TagConvexGeom, const int c) const { geometry_pass<false>(c); }
+  KOKKOS_INLINE_FUNCTION void operator()(TagConvexGeomWarm, const int c) const { geometry_pass<true>(c); }
   KOKKOS_INLINE_FUNCTION void operator()(TagConvexLaw, const int c, EV_FLOAT &ev) const { law_pass(c, ev); }
 
   // candidate c: list atom i, its neighbour slot jj and atom j; bodies a (lower tag) and b; the
@@ -177,6 +186,22 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
       for (int q = 0; q < pcore::kSeparationCacheDoubles; q++)
         hist(s.i, s.cbase + pcore::kSeparationCacheDoubles * p + q) = cd[q];
     }
+  }
+
+  // the warm cache of a convex pair (P = 1): right after its separation cache, as in the CPU style.
+  // At a run's start (setup: update_history 0) it is not trusted and is rebuilt, as there.
+  KOKKOS_INLINE_FUNCTION pcore::WarmCache load_warm(const PairSlot &s) const
+  {
+    if (!update_history) return pcore::WarmCache{};
+    double wd[pcore::kWarmCacheDoubles];
+    for (int q = 0; q < pcore::kWarmCacheDoubles; q++) wd[q] = hist(s.i, s.cbase + pcore::kSeparationCacheDoubles + q);
+    return pcore::warm_cache_load(wd);
+  }
+  KOKKOS_INLINE_FUNCTION void store_warm(const PairSlot &s, const pcore::WarmCache &w) const
+  {
+    double wd[pcore::kWarmCacheDoubles];
+    pcore::warm_cache_store(w, wd);
+    for (int q = 0; q < pcore::kWarmCacheDoubles; q++) hist(s.i, s.cbase + pcore::kSeparationCacheDoubles + q) = wd[q];
   }
 
   KOKKOS_INLINE_FUNCTION void zero_history(int i, int jj) const
@@ -236,6 +261,8 @@ template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhe
   int launch_bounded;    // POLYHEDRON_KK_LAUNCH_BOUNDS=1: the register-capped convex kernel
   int screen_on;         // the screening pass before the pair kernel (POLYHEDRON_KK_SCREEN=0: off)
   int split_on;          // the split convex kernels (POLYHEDRON_KK_SPLIT=1..3; 0, the default: fused)
+  int warm_env;          // POLYHEDRON_KK_WARM: -1 unset (warm kernels on host backends only), 0 off, 1 on
+  int count_stats;       // a compute pair exists: count touching pairs and warm hits (pvector [3], [4])
 
   Kokkos::View<pcore::LawParams **, DeviceType> d_law;
   Kokkos::View<double **, DeviceType> d_aref;
@@ -244,6 +271,7 @@ template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhe
   Kokkos::View<int *, DeviceType> d_keep, d_defer;
   Kokkos::View<int *[2], DeviceType> d_deferred;
   Kokkos::View<double *[pcore::kContactDoubles], DeviceType> d_geom;
+  Kokkos::View<int *, DeviceType> d_stat;
   Kokkos::View<double **, Kokkos::LayoutRight, DeviceType> d_rec;
   DAT::tdual_efloat_1d k_eatom;
   DAT::tdual_virial_array k_vatom;

@@ -60,6 +60,28 @@ foreach(c bed box heat)
   endif()
 endforeach()
 
+# the warm-cache kernels (pair_style ... warm yes, the default): on by default on host backends, on a
+# GPU only with POLYHEDRON_KK_WARM=1 (docs/dev/kokkos.md). The tests above run the default; these run
+# the other choice on the same references (CPU: the cold kernel; CUDA: the warm one), and the warm
+# deck of pair.cmake checks that warm caches serve the touching pairs through the /kk styles too
+# (compute pair's [3] / [4]) with the same STATE as warm no.
+if(LAMMPS_KOKKOS_CUDA)
+  set(KK_WARM_OTHER 1)
+else()
+  set(KK_WARM_OTHER 0)
+endif()
+foreach(c bed box)
+  deck_test(lammps.kokkos_pair_${c}_kk_warm${KK_WARM_OTHER} LABELS kokkos ARGS
+    --count "14:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED}
+    -- ${KK_ARGS} newton off -in ${KK_DECK} ${VARS} -var case ${c} -var mode compare)
+  set_tests_properties(lammps.kokkos_pair_${c}_kk_warm${KK_WARM_OTHER} PROPERTIES FIXTURES_REQUIRED kokkos_pair_${c}
+    ENVIRONMENT "${LMP_ENV};POLYHEDRON_KK_WARM=${KK_WARM_OTHER}")
+endforeach()
+deck_test(lammps.kokkos_pair_warm_same LABELS kokkos ARGS --identical STATE --expect "^WARM_SHARE_OK$"
+  --expect "pair polyhedron/volume/kk, perpetual"
+  -- ${KK_ARGS1} newton off -in ${DECKS}/pair_warm.in ${VARS})
+set_tests_properties(lammps.kokkos_pair_warm_same PROPERTIES ENVIRONMENT "${LMP_ENV};POLYHEDRON_KK_WARM=1")
+
 # newton_pair on: agrees without friction (no history); with friction the /kk style refuses it
 deck_test(lammps.kokkos_pair_newton_on_cpu LABELS kokkos ARGS --expect "^KKPAIR_REF_WRITTEN bed$"
   -- -in ${KK_DECK} ${VARS} -var case bed -var mode write -var newton on -var mu 0)
