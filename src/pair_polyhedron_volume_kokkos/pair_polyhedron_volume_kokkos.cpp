@@ -508,7 +508,9 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
   k.vflag_atom = vflag_atom;
   k.record = want_records;
   k.warm_slots = warm_slots;
-  k.count_stats = count_stats;
+  // compute pair reads pvector only on the steps it has energy tallied for (ComputePair::compute_vector
+  // stops otherwise): count there only, so other steps pay no extra reduction
+  k.count_stats = count_stats && eflag_global;
   const bool warm_kk = warm && warm_slots && (warm_env == 1 || (warm_env < 0 && execution_space == Host));
 
   // kernel 1: candidates (rerun once with a larger buffer when they do not fit)
@@ -555,7 +557,7 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
                                                                      ncand + ncand / 4 + 16, kPPVRecord);
   k.rec = d_rec;
   k.rec_base = 0;
-  if (count_stats) {    // a row per candidate, and per deferred pair of the split (at most as many again)
+  if (k.count_stats) {    // a row per candidate, and per deferred pair of the split (at most as many again)
     if ((int) d_stat.extent(0) < 2 * ncand) d_stat = Kokkos::View<int *, DeviceType>("polyhedron/volume/kk:stat", 2 * ncand + 32);
     k.stat = d_stat;
   }
@@ -636,7 +638,7 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
   tally_dissipation(ev.ecoul, k.update_history != 0);
   // [2] touching pairs served by their warm caches, [3] touching pairs (as the CPU style)
   pvector[2] = pvector[3] = 0.0;
-  if (count_stats && nrec > 0) {
+  if (k.count_stats && nrec > 0) {
     auto st = d_stat;
     long long both = 0;    // touching + hits * 2^32 (one sum: Kokkos 3.4 reduces one value per launch)
     Kokkos::parallel_reduce(
