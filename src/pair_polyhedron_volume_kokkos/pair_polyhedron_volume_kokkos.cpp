@@ -87,7 +87,8 @@ KOKKOS_INLINE_FUNCTION int PairPolyhedronVolumeKernel<DeviceType>::screen(const 
   if (update_history) {
     store_caches(ps, sc);
     for (int k = 0; k < P * P * H; k++) hist(ps.i, ps.base + k) = 0.0;
-  }
+  } else if (warm_slots)    // setup: no warm cache of an earlier run survives (shapes may have changed)
+    store_warm(ps, pcore::WarmCache{});
   return 0;
 }
 
