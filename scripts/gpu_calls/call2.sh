@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# call 2 (warm machine, right after call 1; written in session 11): A/B on the kept 1e5 cube bed: fused vs split kernels, each with and
+# without the warm caches (POLYHEDRON_KK_WARM=1), and the comm patch
+# (device exchange on one rank) against LAMMPS's classic exchange (-pk kokkos comm/exchange no,
+# what stock LAMMPS falls back to); then the 1e5 spheres baseline and a 1e5 sphenome bed
+cd "$(dirname "$0")/../.." || exit 1
+DEADLINE=${DEADLINE:-575}
+FINAL="${OUT:-build/gpu-logs}"; L=/tmp/s11c2; mkdir -p "$L"
+exec > >(tee "$L/session.txt") 2>&1
+pack() { cp "$L/session.txt" "$FINAL/"; tar czf "$FINAL/gpu-logs-call2.tgz" -C "$L" .; }
+trap pack EXIT
+left() { echo $((DEADLINE - SECONDS - ${1:-0})); }
+nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
+rst=build/gpu-restarts/cube-50-40.restart; r=0.0043301270189221933
+KK="-k on g 1 -sf kk -pk kokkos neigh half newton off"
+rate() { grep -E "^Loop time" "$2" | awk -v l="$1" '{printf "%s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", l, $12, $9, $4, $12*$9/$4}'; }
+if [[ -f $rst ]]; then
+  for rep in 1 2 3; do
+    for v in fused warm split1 split1warm exch_host; do
+      [[ $(left 40) -gt 0 ]] || break 2
+      env=(); kk=($KK)
+      case $v in warm) env=(POLYHEDRON_KK_WARM=1);; split1warm) env=(POLYHEDRON_KK_SPLIT=1 POLYHEDRON_KK_WARM=1);; split*) env=(POLYHEDRON_KK_SPLIT=${v#split});; exch_host) kk+=(comm/exchange no);; esac
+      env "${env[@]}" timeout "$(left 20)" bin/lmp -log none "${kk[@]}" -in bench/bed_cpu/in.measure_polyhedra \
+        -var in $rst -var radius $r -var measure 1000 > "$L/ab-$v-$rep.txt" 2>&1
+      rate "ab cube $v" "$L/ab-$v-$rep.txt"
+      [[ $rep == 1 ]] && grep -E "^(Pair|Neigh|Comm|Modify|Other) |^BED_STATE|WARNING" "$L/ab-$v-$rep.txt" | head -12 | sed "s/^/  $v: /"
+    done
+  done
+else
+  echo "no kept bed $rst"
+fi
+# per-step profile (Kokkos Tools library, no nsys there): where the non-pair time goes
+[[ -f $rst && $(left 150) -gt 0 ]] && OUT="$L/profile" timeout "$(left 100)" bash bench/bed_gpu/kokkos_step_profile/run_step_profile.sh $rst $r 200 700 2>&1 | grep -E "^profile|^==|^ *[0-9]|step|wall" | head -60
+[[ $(left 120) -gt 0 ]] && OUT="$L/bed-spheres" timeout "$(left 10)" bash bench/bed_gpu/run_gpu_bench.sh spheres 50 40 20000 1000
+[[ $(left 200) -gt 0 ]] && KEEP=1 OUT="$L/bed-sphenome" timeout "$(left 10)" bash bench/bed_gpu/run_gpu_bench.sh sphenome 50 40 20000 1000
+echo "done at ${SECONDS}s"

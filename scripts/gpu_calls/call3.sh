@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# call 3 (warm machine, after call 2; written in session 11): warm-cache A/B on the 1e5 sphenome bed kept by call 2, a 1e5 hexp bed
+# (settled, kept), then the narrow-phase throughput (bench/narrow_phase_kk)
+cd "$(dirname "$0")/../.." || exit 1
+DEADLINE=${DEADLINE:-575}
+FINAL="${OUT:-build/gpu-logs}"; L=/tmp/s11c3; mkdir -p "$L"
+exec > >(tee "$L/session.txt") 2>&1
+pack() { cp "$L/session.txt" "$FINAL/"; tar czf "$FINAL/gpu-logs-call3.tgz" -C "$L" .; }
+trap pack EXIT
+left() { echo $((DEADLINE - SECONDS - ${1:-0})); }
+KK="-k on g 1 -sf kk -pk kokkos neigh half newton off"
+rate() { grep -E "^Loop time" "$2" | awk -v l="$1" '{printf "%s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", l, $12, $9, $4, $12*$9/$4}'; }
+ab() {  # ab SHAPE RADIUS RESTART
+  for rep in 1 2 3; do
+    for v in fused warm; do
+      [[ $(left 40) -gt 0 ]] || return
+      env=(); [[ $v == warm ]] && env=(POLYHEDRON_KK_WARM=1)
+      env "${env[@]}" timeout "$(left 20)" bin/lmp -log none $KK -in bench/bed_cpu/in.measure_polyhedra \
+        -var in $3 -var radius $2 -var measure 1000 > "$L/ab-$1-$v-$rep.txt" 2>&1
+      rate "ab $1 $v" "$L/ab-$1-$v-$rep.txt"
+      [[ $rep == 1 ]] && grep -E "^(Pair|Comm|Modify) |^BED_STATE|^WARM_SHARE" "$L/ab-$1-$v-$rep.txt" | sed "s/^/  $1 $v: /"
+    done
+  done
+}
+nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
+s=build/gpu-restarts/sphenome-50-40.restart
+[[ -f $s ]] && ab sphenome 0.0052705269063011307 $s || echo "no kept sphenome bed"
+[[ $(left 250) -gt 0 ]] && KEEP=1 OUT="$L/bed-hexp" timeout "$(left 120)" bash bench/bed_gpu/run_gpu_bench.sh hexp 50 40 20000 1000
+h=build/gpu-restarts/hexp-50-40.restart
+[[ -f $h && $(left 100) -gt 0 ]] && ab hexp 0.008336861699178303 $h
+[[ $(left 130) -gt 0 ]] && OUT="$L" timeout "$(left 10)" bash bench/narrow_phase_kk/run_gpu_narrow_phase.sh > "$L/narrow-phase-kk.txt" 2>&1
+grep -E "^\|" "$L/narrow_phase_kk/narrow_phase_kk.md" 2>/dev/null | head -30
+echo "done at ${SECONDS}s"
