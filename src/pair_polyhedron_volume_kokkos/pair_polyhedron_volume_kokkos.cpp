@@ -326,8 +326,9 @@ PairPolyhedronVolumeKokkos<DeviceType>::PairPolyhedronVolumeKokkos(LAMMPS *lmp) 
   const char *sp = getenv("POLYHEDRON_KK_SPLIT");
   split_on = (sp && sp[0] >= '0' && sp[0] <= '3') ? sp[0] - '0' : 0;
   // the warm-cache kernels (pair_style ... warm yes, every shape convex): on host backends by default;
-  // on a GPU only with POLYHEDRON_KK_WARM=1 until measured there (a second, larger kernel: its
-  // registers and local memory decide, docs/dev/kokkos.md); POLYHEDRON_KK_WARM=0: off everywhere.
+  // on a GPU only with POLYHEDRON_KK_WARM=1 (measured ~12 % slower there on an H200: the cache's
+  // history traffic and the hit/miss divergence cost more than the saved work, docs/dev/kokkos.md);
+  // POLYHEDRON_KK_WARM=0: off everywhere.
   // Results are the same either way.
   const char *wm = getenv("POLYHEDRON_KK_WARM");
   warm_env = (wm && (wm[0] == '0' || wm[0] == '1')) ? wm[0] - '0' : -1;
