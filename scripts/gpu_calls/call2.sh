@@ -4,16 +4,10 @@
 # (device exchange on one rank) against LAMMPS's classic exchange (-pk kokkos comm/exchange no,
 # what stock LAMMPS falls back to); then the 1e5 spheres baseline and a 1e5 sphenome bed
 cd "$(dirname "$0")/../.." || exit 1
-DEADLINE=${DEADLINE:-575}
-FINAL="${OUT:-build/gpu-logs}"; L=/tmp/s11c2; mkdir -p "$L"
-exec > >(tee "$L/session.txt") 2>&1
-pack() { cp "$L/session.txt" "$FINAL/"; tar czf "$FINAL/gpu-logs-call2.tgz" -C "$L" .; }
-trap pack EXIT
-left() { echo $((DEADLINE - SECONDS - ${1:-0})); }
+CALL=call2
+source scripts/gpu_calls/common.sh
 nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
 rst=build/gpu-restarts/cube-50-40.restart; r=0.0043301270189221933
-KK="-k on g 1 -sf kk -pk kokkos neigh half newton off"
-rate() { grep -E "^Loop time" "$2" | awk -v l="$1" '{printf "%s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", l, $12, $9, $4, $12*$9/$4}'; }
 if [[ -f $rst ]]; then
   for rep in 1 2 3; do
     for v in fused warm split1 split1warm exch_host; do

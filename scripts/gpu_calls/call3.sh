@@ -2,14 +2,8 @@
 # call 3 (warm machine, after call 2; written in session 11): warm-cache A/B on the 1e5 sphenome bed kept by call 2, a 1e5 hexp bed
 # (settled, kept), then the narrow-phase throughput (bench/narrow_phase_kk)
 cd "$(dirname "$0")/../.." || exit 1
-DEADLINE=${DEADLINE:-575}
-FINAL="${OUT:-build/gpu-logs}"; L=/tmp/s11c3; mkdir -p "$L"
-exec > >(tee "$L/session.txt") 2>&1
-pack() { cp "$L/session.txt" "$FINAL/"; tar czf "$FINAL/gpu-logs-call3.tgz" -C "$L" .; }
-trap pack EXIT
-left() { echo $((DEADLINE - SECONDS - ${1:-0})); }
-KK="-k on g 1 -sf kk -pk kokkos neigh half newton off"
-rate() { grep -E "^Loop time" "$2" | awk -v l="$1" '{printf "%s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", l, $12, $9, $4, $12*$9/$4}'; }
+CALL=call3
+source scripts/gpu_calls/common.sh
 ab() {  # ab SHAPE RADIUS RESTART
   for rep in 1 2 3; do
     for v in fused warm; do

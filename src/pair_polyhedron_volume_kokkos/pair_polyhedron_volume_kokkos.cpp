@@ -28,6 +28,16 @@ using namespace LAMMPS_NS;
 
 namespace {
 constexpr int H = pcore::kLawHistory;
+
+// the split's geometry kernel (Tag: with or without warm caches) under its register cap (nvcc takes
+// ~255 without one): split_on 1 = at most 128 (LaunchBounds<128, 4>), 3 = 170 (<128, 3>), 2 = none
+template <class Tag, class Kernel> void launch_geometry(const Kernel &k, const int n, const int split_on)
+{
+  typedef typename Kernel::device_type D;
+  if (split_on == 2) Kokkos::parallel_for(Kokkos::RangePolicy<D, Tag>(0, n), k);
+  else if (split_on == 3) Kokkos::parallel_for(Kokkos::RangePolicy<D, Tag, Kokkos::LaunchBounds<128, 3>>(0, n), k);
+  else Kokkos::parallel_for(Kokkos::RangePolicy<D, Tag, Kokkos::LaunchBounds<128, 4>>(0, n), k);
+}
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -54,8 +64,7 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::candidates(c
         touch(i, jj) = 0;
         if (update_history) zero_history(i, jj);
         else if (warm_slots)    // the CPU style's rule: an outdated warm cache must not survive a setup
-          for (int k = 0; k < pcore::kWarmCacheDoubles; k++)
-            hist(i, dnum * jj + H + pcore::kSeparationCacheDoubles + k) = 0.0;
+          store_warm(i, jj, pcore::WarmCache{});
       }
       continue;
     }
@@ -88,7 +97,7 @@ KOKKOS_INLINE_FUNCTION int PairPolyhedronVolumeKernel<DeviceType>::screen(const 
     store_caches(ps, sc);
     for (int k = 0; k < P * P * H; k++) hist(ps.i, ps.base + k) = 0.0;
   } else if (warm_slots)    // setup: no warm cache of an earlier run survives (shapes may have changed)
-    store_warm(ps, pcore::WarmCache{});
+    store_warm(ps.i, ps.jj, pcore::WarmCache{});
   return 0;
 }
 
@@ -115,7 +124,7 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const i
     pcore::WarmCache wc = load_warm(ps);
     npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeFirst, true>(shape_of(ps.a), pa, shape_of(ps.b), pb, pc,
                                                                            MAXPC, sc, P, &wc);
-    store_warm(ps, wc);    // also in setup, as the CPU style (a cache never changes a result)
+    store_warm(ps.i, ps.jj, wc);    // also in setup, as the CPU style (a cache never changes a result)
     hit = wc.hit;
   } else
     npc = pcore::overlap_pieces_cached(shape_of(ps.a), pa, shape_of(ps.b), pb, pc, MAXPC, sc, P);
@@ -144,7 +153,7 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::geometry_pas
     pcore::WarmCache wc = load_warm(ps);
     npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeOnly, true>(shape_of(ps.a), pose_of(ps.a), shape_of(ps.b),
                                                                           pose_of(ps.b), pc, 1, sc, P, &wc);
-    if (npc >= 0) store_warm(ps, wc);    // a deferred pair: the full kernel decides, from the same history
+    if (npc >= 0) store_warm(ps.i, ps.jj, wc);    // a deferred pair: the full kernel decides, from the same history
     hit = wc.hit;
   } else
     npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeOnly>(shape_of(ps.a), pose_of(ps.a), shape_of(ps.b),
@@ -391,7 +400,8 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::init_st
     if (strncmp(modify->fix[k]->style, "heat/polyhedron", 15) == 0) want_records = 1;
   for (int k = 0; k < modify->ncompute; k++)
     if (strncmp(modify->compute[k]->style, "polyhedron/", 11) == 0) want_records = 1;
-  // compute pair reads pvector: count the touching pairs and warm hits then (a reduction per step)
+  // compute pair reads pvector: count the touching pairs and warm hits then (compute() does it on the
+  // steps with energy tallied)
   count_stats = 0;
   for (int k = 0; k < modify->ncompute; k++)
     if (strcmp(modify->compute[k]->style, "pair") == 0) count_stats = 1;
@@ -580,24 +590,8 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
     k.defer = d_defer;
     k.deferred = d_deferred;
     k.geom = d_geom;
-    // register cap of the geometry kernel (nvcc takes ~255 without one): split_on 1 = at most 128
-    // (LaunchBounds<128, 4>), 3 = 170 (<128, 3>), 2 = none
-    if (split_on == 2 && warm_kk)
-      Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeomWarm>(0, ncand), k);
-    else if (split_on == 2)
-      Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeom>(0, ncand), k);
-    else if (split_on == 3 && warm_kk)
-      Kokkos::parallel_for(
-          Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeomWarm, Kokkos::LaunchBounds<128, 3>>(0, ncand), k);
-    else if (split_on == 3)
-      Kokkos::parallel_for(
-          Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeom, Kokkos::LaunchBounds<128, 3>>(0, ncand), k);
-    else if (warm_kk)
-      Kokkos::parallel_for(
-          Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeomWarm, Kokkos::LaunchBounds<128, 4>>(0, ncand), k);
-    else
-      Kokkos::parallel_for(
-          Kokkos::RangePolicy<DeviceType, typename K::TagConvexGeom, Kokkos::LaunchBounds<128, 4>>(0, ncand), k);
+    if (warm_kk) launch_geometry<typename K::TagConvexGeomWarm>(k, ncand, split_on);
+    else launch_geometry<typename K::TagConvexGeom>(k, ncand, split_on);
     Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagConvexLaw>(0, ncand), k, ev);
     int ndefer = 0;
     PairPolyhedronVolumeScan<DeviceType, 2> cmp;

@@ -190,18 +190,22 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
 
   // the warm cache of a convex pair (P = 1): right after its separation cache, as in the CPU style.
   // At a run's start (setup: update_history 0) it is not trusted and is rebuilt, as there.
+  KOKKOS_INLINE_FUNCTION int warm_base(const int jj) const
+  {
+    return dnum * jj + pcore::kLawHistory + pcore::kSeparationCacheDoubles;
+  }
   KOKKOS_INLINE_FUNCTION pcore::WarmCache load_warm(const PairSlot &s) const
   {
     if (!update_history) return pcore::WarmCache{};
     double wd[pcore::kWarmCacheDoubles];
-    for (int q = 0; q < pcore::kWarmCacheDoubles; q++) wd[q] = hist(s.i, s.cbase + pcore::kSeparationCacheDoubles + q);
+    for (int q = 0; q < pcore::kWarmCacheDoubles; q++) wd[q] = hist(s.i, warm_base(s.jj) + q);
     return pcore::warm_cache_load(wd);
   }
-  KOKKOS_INLINE_FUNCTION void store_warm(const PairSlot &s, const pcore::WarmCache &w) const
+  KOKKOS_INLINE_FUNCTION void store_warm(const int i, const int jj, const pcore::WarmCache &w) const
   {
     double wd[pcore::kWarmCacheDoubles];
     pcore::warm_cache_store(w, wd);
-    for (int q = 0; q < pcore::kWarmCacheDoubles; q++) hist(s.i, s.cbase + pcore::kSeparationCacheDoubles + q) = wd[q];
+    for (int q = 0; q < pcore::kWarmCacheDoubles; q++) hist(i, warm_base(jj) + q) = wd[q];
   }
 
   KOKKOS_INLINE_FUNCTION void zero_history(int i, int jj) const

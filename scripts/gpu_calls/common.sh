@@ -1,0 +1,11 @@
+# Sourced by call2.sh and call3.sh: CALL (a name), DEADLINE (s) -> logs in /tmp/CALL, copied to $OUT as
+# session.txt + gpu-logs-CALL.tgz at exit (also on a timeout); left, rate and KK for the runs.
+DEADLINE=${DEADLINE:-575}
+FINAL="${OUT:-build/gpu-logs}"; L=/tmp/$CALL; mkdir -p "$L" "$FINAL"
+exec > >(tee "$L/session.txt") 2>&1
+pack() { cp "$L/session.txt" "$FINAL/"; tar czf "$FINAL/gpu-logs-$CALL.tgz" -C "$L" .; }
+trap pack EXIT
+left() { echo $((DEADLINE - SECONDS - ${1:-0})); }
+KK="-k on g 1 -sf kk -pk kokkos neigh half newton off"
+# rate LABEL LOG: one line per timed run (bench/bed_gpu/run_gpu_bench.sh's format)
+rate() { grep -E "^Loop time" "$2" | awk -v l="$1" '{printf "%s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", l, $12, $9, $4, $12*$9/$4}'; }
