@@ -183,7 +183,7 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
 
   records.clear();
   double power_loss = 0.0;
-  long warm_hits = 0;
+  long warm_hits = 0, touching = 0;    // each contact once over all ranks (counted_once), also with newton off
   pcore::PieceContact pc[kMaxPairs];
   pcore::SeparationCache sc[kMaxPairs];
   double hl[H];
@@ -229,7 +229,7 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
         npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeFirst, true>(sa, pa, sb, pb, pc, kMaxPairs, sc,
                                                                                P, &wc);
         pcore::warm_cache_store(wc, hwarm);
-        warm_hits += wc.hit;
+        if (polyhedron::counted_once(newton_pair, j, nlocal, tag[i], tag[j])) warm_hits += wc.hit;
       } else
         npc = pcore::overlap_pieces_cached(sa, pa, sb, pb, pc, kMaxPairs, sc, P);
       if (update_history)
@@ -305,12 +305,13 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
       rec.force[1] = fj.y;
       rec.force[2] = fj.z;
       records.push_back(rec);
+      if (polyhedron::counted_once(newton_pair, j, nlocal, tag[i], tag[j])) touching++;
     }
   }
 
   tally_dissipation(power_loss, update_history);
   pvector[2] = double(warm_hits);
-  pvector[3] = double(records.size());
+  pvector[3] = double(touching);
 
   contacts.step = update->ntimestep;
   contacts.n = (int) records.size();

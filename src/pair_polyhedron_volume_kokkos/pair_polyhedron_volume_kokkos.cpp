@@ -129,7 +129,7 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const i
   } else
     npc = pcore::overlap_pieces_cached(shape_of(ps.a), pa, shape_of(ps.b), pb, pc, MAXPC, sc, P);
   if (update_history) store_caches(ps, sc);
-  if (count_stats) stat(rec_base + c) = (npc > 0 ? 1 : 0) | (hit ? 2 : 0);
+  if (count_stats) stat(rec_base + c) = counted_once(ps) ? (npc > 0 ? 1 : 0) | (hit ? 2 : 0) : 0;
   apply(c, ps, pa, pb, pc, npc, ev);
 }
 
@@ -159,7 +159,8 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::geometry_pas
     npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeOnly>(shape_of(ps.a), pose_of(ps.a), shape_of(ps.b),
                                                                     pose_of(ps.b), pc, 1, sc, P);
   defer(c) = npc < 0;
-  if (count_stats) stat(c) = npc > 0 ? (1 | (hit ? 2 : 0)) : 0;    // a deferred pair: counted in its full pass
+  // a deferred pair: counted in its full pass
+  if (count_stats) stat(c) = (npc > 0 && counted_once(ps)) ? (1 | (hit ? 2 : 0)) : 0;
   if (npc < 0) return;
   if (update_history) store_caches(ps, sc);
   if (npc == 0) {

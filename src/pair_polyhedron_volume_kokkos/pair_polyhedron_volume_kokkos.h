@@ -163,6 +163,12 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
     s.cbase = s.base + P * P * pcore::kLawHistory;
     return s;
   }
+  // compute pair's counts take each contact once over all ranks (with newton off a pair with a ghost
+  // is evaluated on both sides)
+  KOKKOS_INLINE_FUNCTION bool counted_once(const PairSlot &s) const
+  {
+    return polyhedron::counted_once(newton_pair, s.j, nlocal, tag[s.i], tag[s.j]);
+  }
   KOKKOS_INLINE_FUNCTION const pcore::Shape &shape_of(const int a) const { return shape(type_shape(type[a])); }
   KOKKOS_INLINE_FUNCTION pcore::Pose pose_of(const int a) const
   {

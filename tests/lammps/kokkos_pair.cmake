@@ -10,7 +10,7 @@ else()
   set(KK_ARGS1 -k on t 1 -sf kk -pk kokkos neigh half)
 endif()
 set(KK_DECK ${DECKS}/kokkos_pair_bed.in)
-set(KK_USED --expect "pair polyhedron/volume/kk, perpetual" --expect "^SOURCE 1$")
+set(KK_USED --expect "pair polyhedron/volume/kk, perpetual" --expect "^SOURCE 1$" --expect "^TOUCHING_ONCE_OK")
 
 # bed: cubes, energy form; compound: crossp + cubes (piece-pair history slots); box: the bed between
 # fix wall/polyhedron zlo/zhi walls, i.e. fix wall/polyhedron/kk too (dense: > 8 contacts per atom);
@@ -25,7 +25,7 @@ foreach(c bed compound box heat)
       --expect "links from the device contact records of pair polyhedron/volume/kk")
     set(_n 18)
   endif()
-  deck_test(lammps.kokkos_pair_${c}_cpu LABELS kokkos ARGS --expect "^KKPAIR_REF_WRITTEN ${c}$"
+  deck_test(lammps.kokkos_pair_${c}_cpu LABELS kokkos ARGS --expect "^KKPAIR_REF_WRITTEN ${c}$" --expect "^TOUCHING_ONCE_OK"
     -- -in ${KK_DECK} ${VARS} -var case ${c} -var mode write)
   set_tests_properties(lammps.kokkos_pair_${c}_cpu PROPERTIES FIXTURES_SETUP kokkos_pair_${c})
   deck_test(lammps.kokkos_pair_${c}_kk LABELS kokkos ARGS
