@@ -46,37 +46,15 @@ int main(int argc, char** argv) {
   if (cached)
     for (size_t i = 0; i < poses.size(); ++i)
       overlap_convex_cached(A.piece[0], poses[i].a, B.piece[0], poses[i].b, cache[i]);
-  constexpr int kP = kMaxPieces * kMaxPieces;
-  std::vector<SeparationCache> pcache(warm ? poses.size() * kP : 0, SeparationCache{0, {0.0, 0.0, 0.0}});
-  std::vector<WarmCache> wcache(warm ? poses.size() * kP : 0, WarmCache{});
+  PairCaches pcache(warm ? poses.size() : 0, A, B);
   std::vector<Pose> moved;
-  PieceContact pc[kP];
   if (warm) {
-    PoseRng rng(4711);
-    const double L = std::cbrt(0.125);
-    for (size_t i = 0; i < poses.size(); ++i) {
-      overlap_pieces_cached<detail::kPathEdgeFirst, true>(A, poses[i].a, B, poses[i].b, pc, kP, &pcache[i * kP],
-                                                           kMaxPieces, &wcache[i * kP]);
-      const Vec3 ax = rng.unit();
-      const double h = 0.5e-9;
-      Pose b = poses[i].b;
-      b.x = b.x + rng.unit() * (1e-9 * L);
-      b.q = normalise(Quat{std::cos(h), ax.x * std::sin(h), ax.y * std::sin(h), ax.z * std::sin(h)} * b.q);
-      moved.push_back(b);
-    }
+    for (size_t i = 0; i < poses.size(); ++i) pieces_cached_volume(A, poses[i].a, B, poses[i].b, pcache, i, true);
+    moved = settled_step(poses, std::cbrt(0.125));
   }
   CALLGRIND_START_INSTRUMENTATION;
-  if (cold)
-    for (size_t i = 0; i < poses.size(); ++i) {
-      const int m = overlap_pieces_cached(A, poses[i].a, B, moved[i], pc, kP, &pcache[i * kP], kMaxPieces);
-      for (int j = 0; j < m; ++j) s += pc[j].c.volume;
-    }
-  else if (warm)
-    for (size_t i = 0; i < poses.size(); ++i) {
-      const int m = overlap_pieces_cached<detail::kPathEdgeFirst, true>(A, poses[i].a, B, moved[i], pc, kP,
-                                                                         &pcache[i * kP], kMaxPieces, &wcache[i * kP]);
-      for (int j = 0; j < m; ++j) s += pc[j].c.volume;
-    }
+  if (warm)
+    for (size_t i = 0; i < poses.size(); ++i) s += pieces_cached_volume(A, poses[i].a, B, moved[i], pcache, i, !cold);
   else if (cached)
     for (size_t i = 0; i < poses.size(); ++i)
       s += overlap_convex_cached(A.piece[0], poses[i].a, B.piece[0], poses[i].b, cache[i]).volume;

@@ -3,7 +3,9 @@
 
 Usage: python3 bench/narrow_phase/plot.py [RESULTS_DIR] [OUT.png]
 One point per shape pair and route: x = time per pair (µs), y = max relative V error against EPECK
-(EPECK itself is the reference and has no error: it is drawn at y = 1e-17 for its timing).
+(EPECK itself is the reference and has no error: it is drawn at y = 1e-17 for its timing). "kernel" is
+overlap_shape from scratch; "kernel, warm cache" the same pairs after a settled-bed step through the warm
+caches of pair_style polyhedron/volume (convex pairs; the same bits as the cold kernel, so its error).
 """
 import csv
 import os
@@ -20,25 +22,33 @@ def main():
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(res, "speed_vs_error.png")
     with open(os.path.join(res, "cgal.csv")) as f:
         cg = {(r["shape_a"], r["shape_b"]): r for r in csv.DictReader(f)}
-    kern = {}
+    kern, warm = {}, {}
     npath = os.path.join(res, "narrow_phase.csv")
     if os.path.exists(npath):
         with open(npath) as f:
-            kern = {(r["shape_a"], r["shape_b"]): float(r["full_ns_median"]) * 1e-3 for r in csv.DictReader(f)}
+            for r in csv.DictReader(f):
+                key = (r["shape_a"], r["shape_b"])
+                kern[key] = float(r["full_ns_median"]) * 1e-3
+                if float(r.get("warm_ns_median") or 0.0) > 0.0:
+                    warm[key] = float(r["warm_ns_median"]) * 1e-3
     fig, ax = plt.subplots(figsize=(6, 4.5))
     floor = 1e-17
-    pts = {"kernel": ([], []), "EPICK": ([], []), "EPECK": ([], []), "exact (Mpzf)": ([], [])}
+    pts = {"kernel": ([], []), "kernel, warm cache": ([], []), "EPICK": ([], []), "EPECK": ([], []),
+           "exact (Mpzf)": ([], [])}
     for key, r in cg.items():
         if key in kern:
             pts["kernel"][0].append(kern[key])
             pts["kernel"][1].append(max(float(r["kernel_v_err_max"]), floor))
+        if key in warm:
+            pts["kernel, warm cache"][0].append(warm[key])
+            pts["kernel, warm cache"][1].append(max(float(r["kernel_v_err_max"]), floor))
         pts["EPICK"][0].append(float(r["epick_us"]))
         pts["EPICK"][1].append(max(float(r["epick_v_err_max"]), floor))
         pts["EPECK"][0].append(float(r["epeck_us"]))
         pts["EPECK"][1].append(floor)
         pts["exact (Mpzf)"][0].append(float(r["exact_us"]))
         pts["exact (Mpzf)"][1].append(floor)
-    for (name, (x, y)), m in zip(pts.items(), "osD^"):
+    for (name, (x, y)), m in zip(pts.items(), "ovsD^"):
         if x:
             ax.scatter(x, y, label=name, marker=m, s=18)
     ax.set_xscale("log")

@@ -97,4 +97,49 @@ inline std::vector<PairPose> make_bed_poses(const Shape& A, const Shape& B, int 
   return out;
 }
 
+// B's poses after one step of a settled bed: every touching pair's B moved by 1e-9 L and turned by
+// 1e-9 rad about a random axis (seed 4711), so that the caches built at the original poses stay valid
+// (warm caches: overlap_warm.h; the step is far inside their margins).
+inline std::vector<Pose> settled_step(const std::vector<PairPose>& poses, double L) {
+  PoseRng rng(4711);
+  std::vector<Pose> moved;
+  moved.reserve(poses.size());
+  for (const PairPose& p : poses) {
+    const Vec3 ax = rng.unit();
+    const double h = 0.5e-9;
+    Pose b = p.b;
+    b.x = b.x + rng.unit() * (1e-9 * L);
+    b.q = normalise(Quat{std::cos(h), ax.x * std::sin(h), ax.y * std::sin(h), ax.z * std::sin(h)} * b.q);
+    moved.push_back(b);
+  }
+  return moved;
+}
+
+// The caches of the LAMMPS pair style for n pairs of A and B (a separation cache and a warm cache per
+// piece pair), dense as in its contact history: pair i's piece pair (k, l) at i * P + k * stride + l.
+struct PairCaches {
+  int stride, per_pair;
+  std::vector<SeparationCache> sep;
+  std::vector<WarmCache> warm;
+  PairCaches(size_t n, const Shape& A, const Shape& B)
+      : stride(B.npieces), per_pair(A.npieces * B.npieces), sep(n * size_t(per_pair), SeparationCache{0, {0.0, 0.0, 0.0}}),
+        warm(n * size_t(per_pair), WarmCache{}) {}
+  SeparationCache* sep_of(size_t i) { return &sep[i * size_t(per_pair)]; }
+  WarmCache* warm_of(size_t i) { return &warm[i * size_t(per_pair)]; }
+};
+
+// overlap_pieces_cached as pair_style polyhedron/volume calls it (warm: with warm caches, as for convex
+// shapes with `warm yes`); returns the sum of the piece volumes.
+inline double pieces_cached_volume(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PairCaches& c,
+                                   size_t i, bool warm) {
+  constexpr int kP = kMaxPieces * kMaxPieces;
+  PieceContact pc[kP];
+  const int m = warm ? overlap_pieces_cached<detail::kPathEdgeFirst, true>(A, pa, B, pb, pc, kP, c.sep_of(i), c.stride,
+                                                                          c.warm_of(i))
+                     : overlap_pieces_cached(A, pa, B, pb, pc, kP, c.sep_of(i), c.stride);
+  double s = 0.0;
+  for (int j = 0; j < m; ++j) s += pc[j].c.volume;
+  return s;
+}
+
 }  // namespace pcore_bench
