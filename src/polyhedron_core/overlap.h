@@ -47,19 +47,25 @@ PCORE_FN Vec3 body_to_a(const Vec3& v_body_b, const Quat& q_rel, const Vec3& x_r
 
 namespace detail {
 
-// Iterates the set bits of a 32-bit mask.
-PCORE_FN int pop_lowest(unsigned& m) {
+// Iterates the set bits of a mask (32-bit face and vertex sets, 64-bit edge sets): the lowest set bit's
+// index, cleared from m.
+template <class M>
+PCORE_FN int pop_lowest(M& m) {
+  static_assert(sizeof(M) == 4 || sizeof(M) == 8, "32- or 64-bit masks");
 #if defined(__CUDA_ARCH__)
-  const int b = __ffs(m) - 1;
+  const int b = sizeof(M) == 8 ? __ffsll((long long)m) - 1 : __ffs((unsigned)m) - 1;
 #elif defined(__GNUC__)
-  const int b = __builtin_ctz(m);
+  const int b = sizeof(M) == 8 ? __builtin_ctzll((unsigned long long)m) : __builtin_ctz((unsigned)m);
 #else
   int b = 0;
-  while (!((m >> b) & 1u)) ++b;
+  while (!((m >> b) & M(1))) ++b;
 #endif
-  m &= m - 1u;
+  m &= m - M(1);
   return b;
 }
+
+// All edges of X as a mask (the edge kernel's edge set outside the warm path).
+PCORE_FN unsigned long long all_edges(const Convex& X) { return X.ne >= 64 ? ~0ull : (1ull << X.ne) - 1ull; }
 
 // 1 + the index of the highest set bit of m (0 for m = 0).
 PCORE_FN int bit_span(unsigned m) {

@@ -61,6 +61,7 @@ struct EdgeState {
   Vec3 kp[kEdgeKeySlots];
   Vec3 o;
   int has_o, nkeys, open, a_pieces;
+  unsigned long long edges_a, edges_b;  // overlap_edges<kFull, true>: the edges to walk (set by the caller)
 };
 
 // The edge kernel's state and the clipper's polygon buffers share overlap_core's stack (a GPU thread's
@@ -122,19 +123,40 @@ PCORE_FN PCORE_KERNEL_INLINE bool edge_key_point(EdgeState& st, int f, int g, bo
   return false;
 }
 
+// The edge walk of edge_pieces: every edge in index order, or (kMask) those of a mask, in index order.
+template <bool kMask>
+struct EdgeWalk {
+  PCORE_FN explicit EdgeWalk(unsigned long long) {}
+  PCORE_FN int first(int) { return 0; }
+  PCORE_FN bool more(int e, int ne) const { return e < ne; }
+  PCORE_FN int next(int e) { return e + 1; }
+};
+template <>
+struct EdgeWalk<true> {
+  unsigned long long m;
+  PCORE_FN explicit EdgeWalk(unsigned long long mask) : m(mask) {}
+  PCORE_FN int first(int) { return m ? pop_lowest(m) : -1; }
+  PCORE_FN bool more(int e, int) const { return e >= 0; }
+  PCORE_FN int next(int) { return m ? pop_lowest(m) : -1; }
+};
+
 // The edges of body X (vertices verts, normals xn, outside bits outx against the other body's planes
 // pn/pd, all in A's frame), clipped by the other body (Cyrus-Beck from the bits; the distances from
 // classify's table dtab (row g at g * stride), or, stride 0, recomputed with plane_dist, the
 // classification's expression, so their signs are the table's). Each piece adds
 // to its two faces; its crossing points go to the keys of both faces. kIsA: X is A (keys (F, plane)),
 // else B (keys (plane, F)). faces: X's faces whose sums are set up; other_faces: the same for the
-// other body. Returns kEdgeOk, kEdgeGiveUp or kEdgeEmpty (V = 0 shown).
-template <bool kFull, bool kIsA>
+// other body. kMask: walk only the edges of emask, in index order (the warm path's edges with both ends
+// on live edges: the others have no piece), else every edge. Returns kEdgeOk, kEdgeGiveUp or kEdgeEmpty
+// (V = 0 shown).
+template <bool kFull, bool kIsA, bool kMask>
 PCORE_FN PCORE_KERNEL_INLINE int edge_pieces(const Convex& X, unsigned faces, unsigned other_faces, const Vec3* verts,
                                               const Vec3* xn, const unsigned* outx, const Vec3* pn, const double* pd,
                                               const double* dtab, int stride, const Vec3* na, const Vec3* nb,
-                                              EdgeState& st) {
-  for (int e = 0; e < X.ne; ++e) {
+                                              EdgeState& st, unsigned long long emask) {
+  // kMask: walk the edges of emask (the warm path), else all (the plain loop: cheaper than the mask)
+  EdgeWalk<kMask> walk(emask);
+  for (int e = walk.first(X.ne); walk.more(e, X.ne); e = walk.next(e)) {
     const int i0 = X.edge[e][0], i1 = X.edge[e][1];
     const unsigned o0 = outx[i0], o1 = outx[i1];
     if (o0 & o1) continue;  // both ends outside one plane: no piece
@@ -230,10 +252,11 @@ PCORE_FN PCORE_KERNEL_INLINE void edge_faces_finish(const EdgeState& st, const V
 }
 
 // The edge kernel after overlap_core's classification (tables in P; alive_a/alive_b: the faces not
-// entirely outside one plane of the other body, no coplanar pair). out is zero on entry (overlap_core
+// entirely outside one plane of the other body, no coplanar pair; kMask: walk only the edges of
+// st.edges_a/st.edges_b, set by the caller, see edge_pieces). out is zero on entry (overlap_core
 // sets it so). True: out is the result (left zero when V = 0). False: give up (out untouched), the
 // clipper must run.
-template <bool kFull>
+template <bool kFull, bool kMask = false>
 PCORE_FN bool overlap_edges(const Convex& A, const Convex& B, const PairFrame& P, unsigned cand_a, unsigned live_a,
                             unsigned alive_a, unsigned alive_b, double rs, Contact& out, EdgeState& st) {
   if (!A.ne || !B.ne) return false;  // no edge tables (a Convex not built by make_convex_raw)
@@ -245,9 +268,11 @@ PCORE_FN bool overlap_edges(const Convex& A, const Convex& B, const PairFrame& P
   for (unsigned m = alive_a; m; ++nface) st.slot_a[pop_lowest(m)] = (unsigned char)nface;
   for (unsigned m = alive_b; m; ++nface) st.slot_b[pop_lowest(m)] = (unsigned char)nface;
   if (nface > kEdgeFaceMax) return false;
-  int status = edge_pieces<kFull, true>(A, alive_a, alive_b, A.v, A.n, P.out_a, P.nb, P.db, P.dtab_a, P.stride_a, A.n, P.nb, st);
+  int status = edge_pieces<kFull, true, kMask>(A, alive_a, alive_b, A.v, A.n, P.out_a, P.nb, P.db, P.dtab_a, P.stride_a, A.n, P.nb,
+                                        st, st.edges_a);
   if (status == kEdgeOk)
-    status = edge_pieces<kFull, false>(B, alive_b, alive_a, P.wb, P.nb, P.out_b, A.n, A.d, P.dtab_b, P.stride_b, A.n, P.nb, st);
+    status = edge_pieces<kFull, false, kMask>(B, alive_b, alive_a, P.wb, P.nb, P.out_b, A.n, A.d, P.dtab_b, P.stride_b, A.n,
+                                       P.nb, st, st.edges_b);
   if (status == kEdgeEmpty) {
     if (kEdgeZeroOut) out = contact_zero();
     return true;

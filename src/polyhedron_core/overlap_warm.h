@@ -181,31 +181,35 @@ PCORE_FN bool overlap_core_warm(const Convex& A, const Convex& B, const Quat& q,
   }
   // the inv vertices' bits as classify gives them, the others all set (their edges have no piece);
   // written out, not through a helper: gcc's code for a shared helper cost ~40 Ir more per pair
-  for (int i = 0; i < A.nv; ++i) {
-    unsigned o = ~0u;
-    if ((w.inv_a >> i) & 1u) {
-      o = 0u;
-      for (unsigned m = w.cand_b; m;) {
-        const int g = pop_lowest(m);
-        o |= plane_dist(P.nb[g], P.db[g], A.v[i]) > 0.0 ? 1u << g : 0u;
-      }
+  for (int i = 0; i < A.nv; ++i) P.out_a[i] = ~0u;
+  for (int j = 0; j < B.nv; ++j) P.out_b[j] = ~0u;
+  for (unsigned mi = w.inv_a; mi;) {
+    const int i = pop_lowest(mi);
+    unsigned o = 0u;
+    for (unsigned m = w.cand_b; m;) {
+      const int g = pop_lowest(m);
+      o |= plane_dist(P.nb[g], P.db[g], A.v[i]) > 0.0 ? 1u << g : 0u;
     }
     P.out_a[i] = o;
   }
-  for (int j = 0; j < B.nv; ++j) {
-    unsigned o = ~0u;
-    if ((w.inv_b >> j) & 1u) {
-      P.wb[j] = body_to_a_m(B.v[j], r, t);
-      o = 0u;
-      for (unsigned m = w.live_a; m;) {
-        const int f = pop_lowest(m);
-        o |= plane_dist(A.n[f], A.d[f], P.wb[j]) > 0.0 ? 1u << f : 0u;
-      }
+  for (unsigned mj = w.inv_b; mj;) {
+    const int j = pop_lowest(mj);
+    P.wb[j] = body_to_a_m(B.v[j], r, t);
+    unsigned o = 0u;
+    for (unsigned m = w.live_a; m;) {
+      const int f = pop_lowest(m);
+      o |= plane_dist(A.n[f], A.d[f], P.wb[j]) > 0.0 ? 1u << f : 0u;
     }
     P.out_b[j] = o;
   }
+  // the edges with both ends in inv (the others have an end outside every plane: no piece), in index order
+  unsigned long long dead_a = 0ull, dead_b = 0ull;
+  for (unsigned m = ~w.inv_a & (A.nv >= 32 ? ~0u : (1u << A.nv) - 1u); m;) dead_a |= A.vedge[pop_lowest(m)];
+  for (unsigned m = ~w.inv_b & (B.nv >= 32 ? ~0u : (1u << B.nv) - 1u); m;) dead_b |= B.vedge[pop_lowest(m)];
   CoreScratch scratch;
-  if (!overlap_edges<kFull>(A, B, P, w.cand_a, w.live_a, w.alive_a, w.alive_b, A.radius + B.radius, out, scratch.edge))
+  scratch.edge.edges_a = all_edges(A) & ~dead_a;
+  scratch.edge.edges_b = all_edges(B) & ~dead_b;
+  if (!overlap_edges<kFull, true>(A, B, P, w.cand_a, w.live_a, w.alive_a, w.alive_b, A.radius + B.radius, out, scratch.edge))
     return false;
   return out.overlap == 1;
 }

@@ -21,9 +21,13 @@ struct Convex {
   // i0 -> i1, the face running i1 -> i0}, i0 < i1. ne = 0: not built (the edge kernel is not used).
   int ne;
   unsigned char edge[kMaxEdges][4];
+  // vedge[v] bit e: vertex v is an end of edge e (convex_build_edges; the warm path's edge set)
+  unsigned long long vedge[kMaxVerts];
 };
 
 // The vertex after loop entry k of face f (cyclic).
+static_assert(kMaxEdges <= 64, "edge sets are 64-bit masks");
+
 PCORE_FN int loop_next(const Convex& c, int f, int k) {
   return c.loop[k + 1 < c.loop_start[f + 1] ? k + 1 : c.loop_start[f]];
 }
@@ -31,6 +35,7 @@ PCORE_FN int loop_next(const Convex& c, int f, int k) {
 // Fills the edge table from the face loops; ne = 0 unless every edge has both faces (closed surface).
 PCORE_FN void convex_build_edges(Convex& c) {
   c.ne = 0;
+  for (int v = 0; v < kMaxVerts; ++v) c.vedge[v] = 0ull;
   int ne = 0;
   for (int f = 0; f < c.nf; ++f)
     for (int k = c.loop_start[f]; k < c.loop_start[f + 1]; ++k) {
@@ -45,6 +50,8 @@ PCORE_FN void convex_build_edges(Convex& c) {
       c.edge[ne][1] = (unsigned char)b;
       c.edge[ne][2] = (unsigned char)f;
       c.edge[ne][3] = (unsigned char)twin;
+      c.vedge[a] |= 1ull << ne;
+      c.vedge[b] |= 1ull << ne;
       ++ne;
     }
   c.ne = ne;
