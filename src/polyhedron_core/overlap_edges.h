@@ -123,23 +123,6 @@ PCORE_FN PCORE_KERNEL_INLINE bool edge_key_point(EdgeState& st, int f, int g, bo
   return false;
 }
 
-// The edge walk of edge_pieces: every edge in index order, or (kMask) those of a mask, in index order.
-template <bool kMask>
-struct EdgeWalk {
-  PCORE_FN explicit EdgeWalk(unsigned long long) {}
-  PCORE_FN int first(int) { return 0; }
-  PCORE_FN bool more(int e, int ne) const { return e < ne; }
-  PCORE_FN int next(int e) { return e + 1; }
-};
-template <>
-struct EdgeWalk<true> {
-  unsigned long long m;
-  PCORE_FN explicit EdgeWalk(unsigned long long mask) : m(mask) {}
-  PCORE_FN int first(int) { return m ? pop_lowest(m) : -1; }
-  PCORE_FN bool more(int e, int) const { return e >= 0; }
-  PCORE_FN int next(int) { return m ? pop_lowest(m) : -1; }
-};
-
 // The edges of body X (vertices verts, normals xn, outside bits outx against the other body's planes
 // pn/pd, all in A's frame), clipped by the other body (Cyrus-Beck from the bits; the distances from
 // classify's table dtab (row g at g * stride), or, stride 0, recomputed with plane_dist, the
@@ -147,19 +130,28 @@ struct EdgeWalk<true> {
 // to its two faces; its crossing points go to the keys of both faces. kIsA: X is A (keys (F, plane)),
 // else B (keys (plane, F)). faces: X's faces whose sums are set up; other_faces: the same for the
 // other body. kMask: walk only the edges of emask, in index order (the warm path's edges with both ends
-// on live edges: the others have no piece), else every edge. Returns kEdgeOk, kEdgeGiveUp or kEdgeEmpty
-// (V = 0 shown).
+// on live edges: the others have no piece), else every edge with a piece. Returns kEdgeOk, kEdgeGiveUp
+// or kEdgeEmpty (V = 0 shown).
 template <bool kFull, bool kIsA, bool kMask>
 PCORE_FN PCORE_KERNEL_INLINE int edge_pieces(const Convex& X, unsigned faces, unsigned other_faces, const Vec3* verts,
                                               const Vec3* xn, const unsigned* outx, const Vec3* pn, const double* pd,
                                               const double* dtab, int stride, const Vec3* na, const Vec3* nb,
                                               EdgeState& st, unsigned long long emask) {
-  // kMask: walk the edges of emask (the warm path), else all (the plain loop: cheaper than the mask)
-  EdgeWalk<kMask> walk(emask);
-  for (int e = walk.first(X.ne); walk.more(e, X.ne); e = walk.next(e)) {
+  // The edges to walk, in index order. kMask (the warm path): those of emask, nearly all with a piece.
+  // Else the edges with a piece (not both ends outside one plane) among all, found first without a
+  // branch per edge: most edges of a touching pair have none, and the per-edge test was mispredicted
+  // often (-7 % wall time for cube pairs; in the warm path the pre-pass cost more than it saved).
+  unsigned long long walk = emask;
+  if (!kMask) {
+    walk = 0ull;
+    for (int e = 0; e < X.ne; ++e)
+      walk |= (unsigned long long)((outx[X.edge[e][0]] & outx[X.edge[e][1]]) == 0u) << e;
+  }
+  while (walk) {
+    const int e = pop_lowest(walk);
     const int i0 = X.edge[e][0], i1 = X.edge[e][1];
     const unsigned o0 = outx[i0], o1 = outx[i1];
-    if (o0 & o1) continue;  // both ends outside one plane: no piece
+    if (kMask && (o0 & o1)) continue;  // both ends outside one plane: no piece
     Vec3 p0 = verts[i0], p1 = verts[i1];
     int g0 = -1, g1 = -1;  // the planes the piece [t0, t1] of i0 -> i1 starts and ends on (-1: a vertex)
     if (o0 | o1) {
