@@ -118,7 +118,7 @@ double PairPolyhedronVolume::aref_of(int t, int u) const
 }
 
 pcore::LawBodies PairPolyhedronVolume::make_bodies(int a, int b, const pcore::Pose &pa,
-                                                   const pcore::Pose &pb) const
+                                                   const pcore::Pose &pb, const double *omega) const
 {
   double **v = atom->v, **angmom = atom->angmom, **quat = avec->quat;
   const double *rmass = atom->rmass;
@@ -127,8 +127,8 @@ pcore::LawBodies PairPolyhedronVolume::make_bodies(int a, int b, const pcore::Po
   bodies.d = pb.x - pa.x;
   bodies.va = v3(v[a]);
   bodies.vb = v3(v[b]);
-  bodies.wa = world_omega(quat[a], angmom[a], &inertia[3 * type[a]]);
-  bodies.wb = world_omega(quat[b], angmom[b], &inertia[3 * type[b]]);
+  bodies.wa = omega ? v3(&omega[3 * a]) : world_omega(quat[a], angmom[a], &inertia[3 * type[a]]);
+  bodies.wb = omega ? v3(&omega[3 * b]) : world_omega(quat[b], angmom[b], &inertia[3 * type[b]]);
   bodies.mstar = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
   bodies.aref = aref_of(type[a], type[b]);
   return bodies;
@@ -180,6 +180,13 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
   int **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
   double **firsthist = fix_history->firstvalue;
+
+  // world angular velocities once per atom (owned and ghost), the same bits as per pair
+  const int nall = nlocal + atom->nghost;
+  if ((int) omega_world.size() < 3 * nall) omega_world.resize(3 * (nall + nall / 4 + 16));
+  for (int k = 0; k < nall; k++)
+    pcore::rigid_omega_world(quat[k], angmom[k], &inertia[3 * type[k]], &omega_world[3 * k]);
+  const double *omega = omega_world.data();
 
   records.clear();
   double power_loss = 0.0;
@@ -242,7 +249,7 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
       }
       touch[jj] = 1;
 
-      const pcore::LawBodies bodies = make_bodies(a, b, pa, pb);
+      const pcore::LawBodies bodies = make_bodies(a, b, pa, pb, omega);
       const pcore::LawParams &law = law_params[itype][jtype];
 
       for (int s = 0; s < P * P; s++) used[s] = false;

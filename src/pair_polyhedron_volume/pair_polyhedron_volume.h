@@ -88,7 +88,11 @@ class PairPolyhedronVolume : public Pair {
   virtual const double *single_history(int i, int j, int a, bool &a_is_listj);
 
   void allocate();
-  pcore::LawBodies make_bodies(int a, int b, const pcore::Pose &pa, const pcore::Pose &pb) const;
+  // omega (optional): world angular velocities of all atoms, 3 per atom (compute() fills them once per
+  // evaluation: an atom is in ~8 touching pairs of a dense bed); else computed here
+  pcore::LawBodies make_bodies(int a, int b, const pcore::Pose &pa, const pcore::Pose &pb,
+                               const double *omega = nullptr) const;
+  std::vector<double> omega_world;
   void check_timestep();
   int npieces_of(int type) const;
 };
