@@ -261,10 +261,10 @@ PCORE_FN bool overlap_edges(const Convex& A, const Convex& B, const PairFrame& P
   for (unsigned m = alive_b; m; ++nface) st.slot_b[pop_lowest(m)] = (unsigned char)nface;
   if (nface > kEdgeFaceMax) return false;
   int status = edge_pieces<kFull, true, kMask>(A, alive_a, alive_b, A.v, A.n, P.out_a, P.nb, P.db, P.dtab_a, P.stride_a, A.n, P.nb,
-                                        st, st.edges_a);
+                                        st, kMask ? st.edges_a : 0ull);
   if (status == kEdgeOk)
     status = edge_pieces<kFull, false, kMask>(B, alive_b, alive_a, P.wb, P.nb, P.out_b, A.n, A.d, P.dtab_b, P.stride_b, A.n,
-                                       P.nb, st, st.edges_b);
+                                       P.nb, st, kMask ? st.edges_b : 0ull);
   if (status == kEdgeEmpty) {
     if (kEdgeZeroOut) out = contact_zero();
     return true;
