@@ -4,7 +4,7 @@
 # run 8 000 steps and kept, then the warm-cache A/B on it (POLYHEDRON_KK_WARM=1 against the default
 # kernel, alternating): the session 11 comparison again, after session 12's warm edge walk.
 cd "$(dirname "$0")/../.." || exit 1
-export CTEST_REGEX='kokkos_pair_warm_same' SPHERES_CHECK=0 KEEP=1 NARROW=0
+export CTEST_REGEX="${CTEST_REGEX:-kokkos_pair_warm_same}" SPHERES_CHECK=0 KEEP=1 NARROW=0
 FINAL="${OUT:-build/gpu-logs}"
 DEADLINE=${DEADLINE:-330} bash scripts/gpu_session.sh cube 20 25 8000 1000
 L=/tmp/s12ab; mkdir -p "$L"
