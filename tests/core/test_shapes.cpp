@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "polyhedron_core/shape_io_host.h"
+#include "polyhedron_core/shape_serial_host.h"
 #include "test_util.h"
 
 using namespace pt;
@@ -55,6 +56,38 @@ TEST(Builtin, TableOfSpec11) {
   EXPECT_NEAR(make_builtin("cube", 0.125).radius, 0.433, 1e-3);
   EXPECT_NEAR(make_builtin("hexp", 0.125).radius, 0.83, 0.01);
   EXPECT_NEAR(make_builtin("crossp", 0.125).radius, 0.84, 0.01);
+}
+
+// The edge table of every piece (convex_build_edges): each edge once, with its two faces, and the
+// per-vertex edge masks the warm path walks by (vedge[v] = the edges ending at v), also after a
+// serialisation round trip (edges are derived there, not stored).
+TEST(Builtin, EdgeTablesAndVertexEdgeMasks) {
+  for (const char* name : {"cube", "ttet", "biluna", "sphenome", "hexp", "crossp"}) {
+    SCOPED_TRACE(name);
+    const Shape built = make_builtin(name, 0.125);
+    const Shape back = deserialise_shape(serialise_shape(built));
+    for (const Shape* s : {&built, &back})
+      for (int k = 0; k < s->npieces; ++k) {
+        const Convex& c = s->piece[k];
+        ASSERT_EQ(c.nv - c.ne + c.nf, 2);
+        unsigned long long all = 0ull;
+        for (int e = 0; e < c.ne; ++e) {
+          const int i0 = c.edge[e][0], i1 = c.edge[e][1];
+          EXPECT_LT(i0, i1);
+          EXPECT_NE(c.edge[e][2], c.edge[e][3]);
+          all |= 1ull << e;
+          for (int v = 0; v < c.nv; ++v)  // edge e is in the masks of its two ends only
+            EXPECT_EQ((c.vedge[v] >> e) & 1ull, (v == i0 || v == i1) ? 1ull : 0ull);
+        }
+        unsigned long long any = 0ull;
+        for (int v = 0; v < c.nv; ++v) {
+          any |= c.vedge[v];
+          EXPECT_GE(__builtin_popcountll(c.vedge[v]), 3);  // a vertex of a closed convex polyhedron
+        }
+        for (int v = c.nv; v < kMaxVerts; ++v) EXPECT_EQ(c.vedge[v], 0ull);
+        EXPECT_EQ(any, all);
+      }
+  }
 }
 
 TEST(Builtin, ExactConstructions) {
