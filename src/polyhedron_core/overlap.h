@@ -64,7 +64,7 @@ PCORE_FN int pop_lowest(M& m) {
   return b;
 }
 
-// All edges of X as a mask (the edge kernel's edge set outside the warm path).
+// All edges of X as a mask (the warm path takes the edges that cannot have a piece out of it).
 PCORE_FN unsigned long long all_edges(const Convex& X) { return X.ne >= 64 ? ~0ull : (1ull << X.ne) - 1ull; }
 
 // 1 + the index of the highest set bit of m (0 for m = 0).
