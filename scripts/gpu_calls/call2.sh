@@ -2,15 +2,19 @@
 # call 2 (warm machine, right after call 1; written in session 11): A/B on the kept 1e5 cube bed: fused vs split kernels, each with and
 # without the warm caches (POLYHEDRON_KK_WARM=1), and the comm patch
 # (device exchange on one rank) against LAMMPS's classic exchange (-pk kokkos comm/exchange no,
-# what stock LAMMPS falls back to); then the 1e5 spheres baseline and a 1e5 sphenome bed
+# what stock LAMMPS falls back to); then the 1e5 spheres baseline and a 1e5 sphenome bed.
+# Session 13: 2 rounds of fused / warm / split1 / exch_host (split1warm dropped), then the A/B of the
+# GPU classify path (a plugin built from .carry/ab-classify, `git archive` of the commit that changed it,
+# labelled "base" by scripts/gpu_ab.sh) against this tree's, then the sphenome bed (call 3 reads it),
+# the spheres and the per-step profile.
 cd "$(dirname "$0")/../.." || exit 1
 CALL=call2
 source scripts/gpu_calls/common.sh
 nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
 rst=build/gpu-restarts/cube-50-40.restart; r=0.0043301270189221933
 if [[ -f $rst ]]; then
-  for rep in 1 2 3; do
-    for v in fused warm split1 split1warm exch_host; do
+  for rep in 1 2; do
+    for v in fused warm split1 exch_host; do
       [[ $(left 40) -gt 0 ]] || break 2
       env=(); kk=($KK)
       case $v in warm) env=(POLYHEDRON_KK_WARM=1);; split1warm) env=(POLYHEDRON_KK_SPLIT=1 POLYHEDRON_KK_WARM=1);; split*) env=(POLYHEDRON_KK_SPLIT=${v#split});; exch_host) kk+=(comm/exchange no);; esac
@@ -23,8 +27,13 @@ if [[ -f $rst ]]; then
 else
   echo "no kept bed $rst"
 fi
+if [[ -f $rst && -d .carry/ab-classify && $(left 200) -gt 0 ]]; then
+  AB_SRC=.carry/ab-classify OUT="$L/classify" timeout "$(left 150)" bash scripts/gpu_ab.sh build
+  AB_SRC=.carry/ab-classify OUT="$L/classify" RESUME=1 AB_REPS=3 timeout "$(left 120)" bash scripts/gpu_ab.sh bed cube 50 40 0 1000 \
+    | sed "s/ base/ classify-in-place/"
+fi
+[[ $(left 200) -gt 0 ]] && KEEP=1 OUT="$L/bed-sphenome" timeout "$(left 10)" bash bench/bed_gpu/run_gpu_bench.sh sphenome 50 40 20000 1000
+[[ $(left 120) -gt 0 ]] && OUT="$L/bed-spheres" timeout "$(left 10)" bash bench/bed_gpu/run_gpu_bench.sh spheres 50 40 20000 1000
 # per-step profile (Kokkos Tools library, no nsys there): where the non-pair time goes
 [[ -f $rst && $(left 150) -gt 0 ]] && OUT="$L/profile" timeout "$(left 100)" bash bench/bed_gpu/kokkos_step_profile/run_step_profile.sh $rst $r 200 700 2>&1 | grep -E "^profile|^==|^ *[0-9]|step|wall" | head -60
-[[ $(left 120) -gt 0 ]] && OUT="$L/bed-spheres" timeout "$(left 10)" bash bench/bed_gpu/run_gpu_bench.sh spheres 50 40 20000 1000
-[[ $(left 200) -gt 0 ]] && KEEP=1 OUT="$L/bed-sphenome" timeout "$(left 10)" bash bench/bed_gpu/run_gpu_bench.sh sphenome 50 40 20000 1000
 echo "done at ${SECONDS}s"
