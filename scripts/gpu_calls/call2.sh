@@ -5,8 +5,8 @@
 # what stock LAMMPS falls back to); then the 1e5 spheres baseline and a 1e5 sphenome bed.
 # Session 13: 2 rounds of fused / warm / split1 / exch_host (split1warm dropped), then the A/B of the
 # GPU classify path (a plugin built from .carry/ab-classify, `git archive` of the commit that changed it,
-# labelled "base" by scripts/gpu_ab.sh) against this tree's, then the sphenome bed (call 3 reads it),
-# the spheres and the per-step profile.
+# labelled "base" by scripts/gpu_ab.sh) against this tree's, then the sphenome bed (call 3 reads it) and
+# its 3 x 3 tiling (9e5 particles), the spheres and the per-step profile.
 cd "$(dirname "$0")/../.." || exit 1
 CALL=call2
 source scripts/gpu_calls/common.sh
@@ -33,6 +33,7 @@ if [[ -f $rst && -d .carry/ab-classify && $(left 200) -gt 0 ]]; then
     | sed "s/ base/ classify-in-place/"
 fi
 [[ $(left 200) -gt 0 ]] && KEEP=1 OUT="$L/bed-sphenome" timeout "$(left 10)" bash bench/bed_gpu/run_gpu_bench.sh sphenome 50 40 20000 1000
+tile sphenome 0.0052705269063011307 build/gpu-restarts/sphenome-50-40.restart
 [[ $(left 120) -gt 0 ]] && OUT="$L/bed-spheres" timeout "$(left 10)" bash bench/bed_gpu/run_gpu_bench.sh spheres 50 40 20000 1000
 # per-step profile (Kokkos Tools library, no nsys there): where the non-pair time goes
 [[ -f $rst && $(left 150) -gt 0 ]] && OUT="$L/profile" timeout "$(left 100)" bash bench/bed_gpu/kokkos_step_profile/run_step_profile.sh $rst $r 200 700 2>&1 | grep -E "^profile|^==|^ *[0-9]|step|wall" | head -60

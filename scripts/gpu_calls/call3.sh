@@ -21,15 +21,7 @@ s=build/gpu-restarts/sphenome-50-40.restart
 [[ -f $s ]] && ab sphenome 0.0052705269063011307 $s || echo "no kept sphenome bed"
 [[ $(left 250) -gt 0 ]] && KEEP=1 OUT="$L/bed-hexp" timeout "$(left 120)" bash bench/bed_gpu/run_gpu_bench.sh hexp 50 40 20000 1000
 h=build/gpu-restarts/hexp-50-40.restart
-# 9e5-particle beds (session 13): the kept 1e5 beds tiled 3 x 3 (in.measure_polyhedra -var tile 3), 300 steps
-tile() {  # tile SHAPE RADIUS RESTART
-  [[ -f $3 && $(left 90) -gt 0 ]] || return
-  timeout "$(left 20)" bin/lmp -log none $KK -in bench/bed_cpu/in.measure_polyhedra -var in $3 -var radius $2 \
-    -var shape $1 -var tile 3 -var measure 300 > "$L/tile3-$1.txt" 2>&1
-  rate "tile3 $1" "$L/tile3-$1.txt"
-  grep -E "^(Pair|Neigh|Comm|Modify|Other) |^BED_STATE|^WARM_SHARE|ERROR" "$L/tile3-$1.txt" | sed "s/^/  tile3 $1: /"
-}
-tile sphenome 0.0052705269063011307 $s
+[[ -f $s.tile.data ]] || tile sphenome 0.0052705269063011307 $s   # (call 2 may have done it)
 tile hexp 0.008336861699178303 $h
 [[ -f $h && $(left 100) -gt 0 ]] && ab hexp 0.008336861699178303 $h
 [[ $(left 130) -gt 0 ]] && OUT="$L" timeout "$(left 10)" bash bench/narrow_phase_kk/run_gpu_narrow_phase.sh > "$L/narrow-phase-kk.txt" 2>&1

@@ -9,3 +9,13 @@ left() { echo $((DEADLINE - SECONDS - ${1:-0})); }
 KK="-k on g 1 -sf kk -pk kokkos neigh half newton off"
 # rate LABEL LOG: one line per timed run (bench/bed_gpu/run_gpu_bench.sh's format)
 rate() { grep -E "^Loop time" "$2" | awk -v l="$1" '{printf "%s: %s atoms %s steps loop %s s -> %.4g particle-steps/s\n", l, $12, $9, $4, $12*$9/$4}'; }
+
+# tile SHAPE RADIUS RESTART (session 13): a kept 1e5 bed tiled 3 x 3 into a 9e5-particle bed
+# (in.measure_polyhedra -var tile 3), 300 steps
+tile() {  # tile SHAPE RADIUS RESTART
+  [[ -f $3 && $(left 90) -gt 0 ]] || return
+  timeout "$(left 20)" bin/lmp -log none $KK -in bench/bed_cpu/in.measure_polyhedra -var in $3 -var radius $2 \
+    -var shape $1 -var tile 3 -var measure 300 > "$L/tile3-$1.txt" 2>&1
+  rate "tile3 $1" "$L/tile3-$1.txt"
+  grep -E "^(Pair|Neigh|Comm|Modify|Other) |^BED_STATE|^WARM_SHARE|ERROR" "$L/tile3-$1.txt" | sed "s/^/  tile3 $1: /"
+}
