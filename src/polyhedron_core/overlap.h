@@ -241,6 +241,43 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
                                           const Convex* X = nullptr, const Mat3* r = nullptr,
                                           const Vec3* t = nullptr, Vec3* xn = nullptr, double* xd = nullptr,
                                           unsigned* out_or = nullptr) {
+#if defined(__CUDA_ARCH__) || defined(PCORE_CLASSIFY_SCALAR)
+  // GPU (kDistRows, kClassifyPairs off): one plane at a time, straight from p, into out; only row keep's
+  // distances are stored. The host's structure-of-arrays copies and dead scratch rows are local-memory
+  // traffic on a GPU thread (1.5 KB of stack), with no SIMD to pay for them. Same expression, same order
+  // of planes: the same bits and the same separating plane.
+  if (stride) *stride = 0;
+  for (int i = 0; i < np; ++i) out[i] = 0u;
+  bool nr = false;
+  if (first >= 0) mask &= ~(1u << first);
+  for (int g = first; g >= 0 || mask; g = -1) {
+    if (g < 0) g = pop_lowest(mask);
+    if (kXform) {
+      xn[g] = mat_mul(*r, X->n[g]);
+      xd[g] = X->d[g] + dot(xn[g], *t);
+    }
+    const Vec3 n = kXform ? xn[g] : pn[g];
+    const double d = kXform ? xd[g] : pd[g];
+    const unsigned bit = 1u << g;
+    double* const dist = (tab && g == keep) ? tab : nullptr;
+    bool any_in = false;
+    for (int i = 0; i < np; ++i) {
+      const double s = n.x * p[i].x + n.y * p[i].y + n.z * p[i].z - d;
+      if (dist) dist[i] = s;
+      out[i] |= s > 0.0 ? bit : 0u;
+      nr |= std::fabs(s) <= tau;
+      any_in |= s < 0.0;
+    }
+    if (!any_in) return g;
+  }
+  if (out_or) {
+    unsigned oor = 0u;
+    for (int i = 0; i < np; ++i) oor |= out[i];
+    *out_or = oor;
+  }
+  any_near |= nr;
+  return -1;
+#else
   // 64-bit lanes throughout (masks, flags) and an even count (the last point repeated), so that the
   // inner loop vectorises without a scalar tail or type conversions.
   double px[kMaxVerts], py[kMaxVerts], pz[kMaxVerts];
@@ -325,6 +362,7 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
   if (out_or) *out_or = unsigned(oor);
   any_near |= nr != 0u;
   return -1;
+#endif
 }
 
 // near[i] bit g = |dist| <= tau (only when some vertex is near; classify's expression, same bits).
