@@ -262,7 +262,7 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
     double* const dist = (tab && g == keep) ? tab : nullptr;
     bool any_in = false;
     for (int i = 0; i < np; ++i) {
-      const double s = n.x * p[i].x + n.y * p[i].y + n.z * p[i].z - d;
+      const double s = plane_dist(n, d, p[i]);
       if (dist) dist[i] = s;
       out[i] |= s > 0.0 ? bit : 0u;
       nr |= std::fabs(s) <= tau;
