@@ -4,8 +4,8 @@
 # (device exchange on one rank) against LAMMPS's classic exchange (-pk kokkos comm/exchange no,
 # what stock LAMMPS falls back to); then the 1e5 spheres baseline and a 1e5 sphenome bed.
 # Session 13: 2 rounds of fused / warm / split1 / exch_host (split1warm dropped), then the A/B of the
-# GPU classify path (a plugin built from .carry/ab-classify, `git archive` of the commit that changed it,
-# labelled "base" by scripts/gpu_ab.sh) against this tree's, then the sphenome bed (call 3 reads it) and
+# GPU classify path: this tree against the plugin of the commit before it (.carry/ab-base, made as in
+# call_s13.sh; "base" in scripts/gpu_ab.sh's lines), then the sphenome bed (call 3 reads it) and
 # its 3 x 3 tiling (9e5 particles), the spheres and the per-step profile.
 cd "$(dirname "$0")/../.." || exit 1
 CALL=call2
@@ -27,10 +27,9 @@ if [[ -f $rst ]]; then
 else
   echo "no kept bed $rst"
 fi
-if [[ -f $rst && -d .carry/ab-classify && $(left 200) -gt 0 ]]; then
-  AB_SRC=.carry/ab-classify OUT="$L/classify" timeout "$(left 150)" bash scripts/gpu_ab.sh build
-  AB_SRC=.carry/ab-classify OUT="$L/classify" RESUME=1 AB_REPS=3 timeout "$(left 120)" bash scripts/gpu_ab.sh bed cube 50 40 0 1000 \
-    | sed "s/ base/ classify-in-place/"
+if [[ -f $rst && -d .carry/ab-base && $(left 200) -gt 0 ]]; then
+  AB_SRC=.carry/ab-base OUT="$L/classify" timeout "$(left 150)" bash scripts/gpu_ab.sh build
+  AB_SRC=.carry/ab-base OUT="$L/classify" RESUME=1 AB_REPS=3 timeout "$(left 120)" bash scripts/gpu_ab.sh bed cube 50 40 0 1000
 fi
 [[ $(left 200) -gt 0 ]] && KEEP=1 OUT="$L/bed-sphenome" timeout "$(left 10)" bash bench/bed_gpu/run_gpu_bench.sh sphenome 50 40 20000 1000
 tile sphenome 0.0052705269063011307 build/gpu-restarts/sphenome-50-40.restart

@@ -1,18 +1,18 @@
 #!/usr/bin/env bash
 # One call for a budget of ~1 000 s (session 13): call 1 with a few CUDA tests (the three that never
 # finished on a GPU and the decks session 12 changed), the 1e5 cube bed settled and kept, the warm-cache
-# A/B (2 rounds), then the A/B of the in-place GPU classify (.carry/ab-classify, built by
-# scripts/gpu_ab.sh, labelled classify-in-place) against this tree's plugin on the same restart.
+# A/B (2 rounds), then the A/B of this tree (session 13's in-place GPU classify) against the plugin of
+# the commit before that change (scripts/gpu_ab.sh's "base"), alternating on the same restart:
+#   mkdir -p .carry/ab-base && git archive 4b26b7a | tar -x -C .carry/ab-base   # classify as in session 12
 cd "$(dirname "$0")/../.." || exit 1
 export CTEST_REGEX="${CTEST_REGEX:-kokkos_pair_bed_kk$|kokkos_pair_bed_cpu|kokkos_pair_warm_same|kokkos_wall_box|kokkos_pair_column}"
 export DEADLINE=${DEADLINE:-360} AB_UNTIL=${AB_UNTIL:-400} AB_END=${AB_END:-430} NAME=${NAME:-s13}
 bash scripts/gpu_calls/call1.sh
 L=/tmp/classify; mkdir -p "$L"; FINAL="${OUT:-build/gpu-logs}"
 {
-if [[ -f build/gpu-restarts/cube-50-40.restart && -d .carry/ab-classify && $SECONDS -lt 450 ]]; then
-  AB_SRC=.carry/ab-classify OUT="$L" timeout $((540 - SECONDS)) bash scripts/gpu_ab.sh build
-  AB_SRC=.carry/ab-classify OUT="$L" RESUME=1 AB_REPS=3 timeout $((575 - SECONDS)) bash scripts/gpu_ab.sh bed cube 50 40 0 1000 \
-    | sed "s/ base/ classify-in-place/"
+if [[ -f build/gpu-restarts/cube-50-40.restart && -d .carry/ab-base && $SECONDS -lt 450 ]]; then
+  AB_SRC=.carry/ab-base OUT="$L" timeout $((540 - SECONDS)) bash scripts/gpu_ab.sh build
+  AB_SRC=.carry/ab-base OUT="$L" RESUME=1 AB_REPS=3 timeout $((575 - SECONDS)) bash scripts/gpu_ab.sh bed cube 50 40 0 1000
 fi
 echo "call_s13 done at ${SECONDS}s"
 } 2>&1 | tee "$L/summary.txt"
