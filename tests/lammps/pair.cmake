@@ -22,11 +22,17 @@ deck_test(lammps.pair_restart ARGS
   --identical STATE --expect "restoring pair style polyhedron/volume from restart"
   --expect "All restart file peratom fix info was re-assigned"
   -- -in ${DECKS}/pair_restart.in ${VARS})
+# a periodic bed tiled 2 x 2 through its data file (the documented replicate workaround) has exactly 4 x
+# its touching pairs, the contacts across the periodic seams included, and the same mean contact area
+deck_test(lammps.tile_periodic_bed ARGS --expect "^TILE_OK " --reject "TILE_BAD"
+  -- -in ${DECKS}/tile_periodic_bed.in ${VARS})
 # warm caches change the cost, never the result: warm yes and no give identical states (falling,
 # colliding and settled cubes), and the settled bed is served mostly by the caches
 deck_test(lammps.pair_warm_same ARGS --identical STATE --expect "^WARM_SHARE_OK$"
   -- -in ${DECKS}/pair_warm.in ${VARS})
 if(LAMMPS_WITH_MPI)
+  deck_test(lammps.tile_periodic_bed_np2 LABELS mpi ARGS --np 2 --expect "^TILE_OK " --reject "TILE_BAD"
+    -- -in ${DECKS}/tile_periodic_bed.in ${VARS} -var tname tile_periodic_bed_np2)
   deck_test(lammps.pair_warm_same_np2 LABELS mpi ARGS --np 2 --identical STATE --expect "^WARM_SHARE_OK$"
     -- -in ${DECKS}/pair_warm.in ${VARS})
   deck_test(lammps.pair_bed_np2 LABELS mpi ARGS --np 2 ${PAIR_BED_EXPECT} -- -in ${DECKS}/pair_bed.in ${VARS})
