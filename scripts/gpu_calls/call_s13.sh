@@ -5,7 +5,7 @@
 # the commit before that change (scripts/gpu_ab.sh's "base"), alternating on the same restart:
 #   mkdir -p .carry/ab-base && git archive 4b26b7a | tar -x -C .carry/ab-base   # classify as in session 12
 cd "$(dirname "$0")/../.." || exit 1
-export CTEST_REGEX="${CTEST_REGEX:-kokkos_pair_bed_kk$|kokkos_pair_bed_cpu|kokkos_pair_warm_same|kokkos_wall_box|kokkos_pair_column}"
+export CTEST_REGEX="${CTEST_REGEX:-kokkos_pair_bed_kk$|kokkos_pair_bed_cpu|kokkos_pair_warm_same|kokkos_wall_box|kokkos_pair_column|kokkos_tile_periodic_bed}"
 export DEADLINE=${DEADLINE:-360} AB_UNTIL=${AB_UNTIL:-400} AB_END=${AB_END:-430} NAME=${NAME:-s13}
 bash scripts/gpu_calls/call1.sh
 L=/tmp/classify; mkdir -p "$L"; FINAL="${OUT:-build/gpu-logs}"

@@ -77,6 +77,11 @@ foreach(c bed box)
   set_tests_properties(lammps.kokkos_pair_${c}_kk_warm${KK_WARM_OTHER} PROPERTIES FIXTURES_REQUIRED kokkos_pair_${c}
     ENVIRONMENT "${LMP_ENV};POLYHEDRON_KK_WARM=${KK_WARM_OTHER}")
 endforeach()
+# the tiled periodic bed (lammps.tile_periodic_bed) through the /kk styles: the data-file round trip
+# of atom_style polyhedron/kk and the seams
+deck_test(lammps.kokkos_tile_periodic_bed LABELS kokkos ARGS --expect "^TILE_OK " --reject "TILE_BAD"
+  --expect "pair polyhedron/volume/kk, perpetual"
+  -- ${KK_ARGS1} newton off -in ${DECKS}/tile_periodic_bed.in ${VARS} -var tname tile_periodic_bed_kk)
 deck_test(lammps.kokkos_pair_warm_same LABELS kokkos ARGS --identical STATE --expect "^WARM_SHARE_OK$"
   --expect "pair polyhedron/volume/kk, perpetual"
   -- ${KK_ARGS1} newton off -in ${DECKS}/pair_warm.in ${VARS})
