@@ -6,13 +6,15 @@
 #   mkdir -p .carry/ab-base && git archive 4b26b7a | tar -x -C .carry/ab-base   # classify as in session 12
 cd "$(dirname "$0")/../.." || exit 1
 export CTEST_REGEX="${CTEST_REGEX:-kokkos_pair_bed_kk$|kokkos_pair_bed_cpu|kokkos_pair_warm_same|kokkos_wall_box|kokkos_pair_column|kokkos_tile_periodic_bed}"
-export DEADLINE=${DEADLINE:-360} AB_UNTIL=${AB_UNTIL:-400} AB_END=${AB_END:-430} NAME=${NAME:-s13}
+# LIMIT: the call's time limit in s (less when the budget is nearly spent); the phases scale with it
+LIMIT=${LIMIT:-575}
+export DEADLINE=${DEADLINE:-$((LIMIT - 215))} AB_UNTIL=${AB_UNTIL:-$((LIMIT - 175))} AB_END=${AB_END:-$((LIMIT - 145))} NAME=${NAME:-s13}
 bash scripts/gpu_calls/call1.sh
 L=/tmp/classify; mkdir -p "$L"; FINAL="${OUT:-build/gpu-logs}"
 {
-if [[ -f build/gpu-restarts/cube-50-40.restart && -d .carry/ab-base && $SECONDS -lt 450 ]]; then
-  AB_SRC=.carry/ab-base OUT="$L" timeout $((540 - SECONDS)) bash scripts/gpu_ab.sh build
-  AB_SRC=.carry/ab-base OUT="$L" RESUME=1 AB_REPS=3 timeout $((575 - SECONDS)) bash scripts/gpu_ab.sh bed cube 50 40 0 1000
+if [[ -f build/gpu-restarts/cube-50-40.restart && -d .carry/ab-base && $SECONDS -lt $((LIMIT - 125)) ]]; then
+  AB_SRC=.carry/ab-base OUT="$L" timeout $((LIMIT - 35 - SECONDS)) bash scripts/gpu_ab.sh build
+  AB_SRC=.carry/ab-base OUT="$L" RESUME=1 AB_REPS=3 timeout $((LIMIT - SECONDS)) bash scripts/gpu_ab.sh bed cube 50 40 0 1000
 fi
 echo "call_s13 done at ${SECONDS}s"
 } 2>&1 | tee "$L/summary.txt"
