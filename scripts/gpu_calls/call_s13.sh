@@ -9,12 +9,16 @@ export CTEST_REGEX="${CTEST_REGEX:-kokkos_pair_bed_kk$|kokkos_pair_bed_cpu|kokko
 # LIMIT: the call's time limit in s (less when the budget is nearly spent); the phases scale with it
 LIMIT=${LIMIT:-575}
 export DEADLINE=${DEADLINE:-$((LIMIT - 215))} AB_UNTIL=${AB_UNTIL:-$((LIMIT - 175))} AB_END=${AB_END:-$((LIMIT - 145))} NAME=${NAME:-s13}
+# BED (call1.sh's syntax): the bed; "cube 20 25 8000 1000" (1e4, not settled) when the call must be short
+export BED="${BED:-cube 50 40 20000 1000}"
+read -r shape nx nz _ _ <<< "$BED"
+rst=build/gpu-restarts/$shape-$nx-$nz.restart
 bash scripts/gpu_calls/call1.sh
 L=/tmp/classify; mkdir -p "$L"; FINAL="${OUT:-build/gpu-logs}"
 {
-if [[ -f build/gpu-restarts/cube-50-40.restart && -d .carry/ab-base && $SECONDS -lt $((LIMIT - 125)) ]]; then
+if [[ -f $rst && -d .carry/ab-base && $SECONDS -lt $((LIMIT - 125)) ]]; then
   AB_SRC=.carry/ab-base OUT="$L" timeout $((LIMIT - 35 - SECONDS)) bash scripts/gpu_ab.sh build
-  AB_SRC=.carry/ab-base OUT="$L" RESUME=1 AB_REPS=3 timeout $((LIMIT - SECONDS)) bash scripts/gpu_ab.sh bed cube 50 40 0 1000
+  AB_SRC=.carry/ab-base OUT="$L" RESUME=1 AB_REPS=3 timeout $((LIMIT - SECONDS)) bash scripts/gpu_ab.sh bed $shape $nx $nz 0 1000
 fi
 echo "call_s13 done at ${SECONDS}s"
 } 2>&1 | tee "$L/summary.txt"
