@@ -124,14 +124,22 @@ struct PairFrame {
   int stride_a, stride_b;
 };
 
+// Plane g of B in A's frame ((r, t): B's pose relative to A): n = r n_g, d = d_g + n.t. Every use
+// (rejection, classification, the warm path) goes through this one expression: the same plane bits.
+PCORE_FN void plane_to_a(const Convex& B, int g, const Mat3& r, const Vec3& t, Vec3& n, double& d) {
+  n = mat_mul(r, B.n[g]);
+  d = B.d[g] + dot(n, t);
+}
+
 // Cheap rejection only (no tables kept): bounding spheres, every plane against the other's bounding
 // sphere, then every support plane (all vertices of one body outside or on one plane of the other).
 PCORE_FN bool separated_rel(const Convex& A, const Convex& B, const Mat3& r, const Vec3& t) {
   const double rs = A.radius + B.radius;
   if (dot(t, t) > rs * rs) return true;
   for (int g = 0; g < B.nf; ++g) {
-    const Vec3 n = mat_mul(r, B.n[g]);
-    const double d = B.d[g] + dot(n, t);
+    Vec3 n;
+    double d;
+    plane_to_a(B, g, r, t, n, d);
     bool any_in = false;
     for (int i = 0; i < A.nv; ++i) any_in |= (plane_dist(n, d, A.v[i]) < 0.0);
     if (!any_in) return true;
@@ -244,7 +252,7 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
 #if defined(__CUDA_ARCH__) || defined(PCORE_CLASSIFY_SCALAR)
   // GPU (kDistRows, kClassifyPairs off): one plane at a time, straight from p, into out; only row keep's
   // distances are stored. The host's structure-of-arrays copies and dead scratch rows are local-memory
-  // traffic on a GPU thread (1.5 KB of stack), with no SIMD to pay for them. Same expression, same order
+  // traffic on a GPU thread (~1 KB of stack), with no SIMD to pay for them. Same expression, same order
   // of planes: the same bits and the same separating plane.
   if (stride) *stride = 0;
   for (int i = 0; i < np; ++i) out[i] = 0u;
@@ -252,10 +260,7 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
   if (first >= 0) mask &= ~(1u << first);
   for (int g = first; g >= 0 || mask; g = -1) {
     if (g < 0) g = pop_lowest(mask);
-    if (kXform) {
-      xn[g] = mat_mul(*r, X->n[g]);
-      xd[g] = X->d[g] + dot(xn[g], *t);
-    }
+    if (kXform) plane_to_a(*X, g, *r, *t, xn[g], xd[g]);
     const Vec3 n = kXform ? xn[g] : pn[g];
     const double d = kXform ? xd[g] : pd[g];
     const unsigned bit = 1u << g;
@@ -316,10 +321,7 @@ PCORE_FN PCORE_KERNEL_INLINE int classify(const Vec3* p, int np, unsigned mask, 
     PCORE_FN double at(double x, double y, double z) const { return nx * x + ny * y + nz * z - d; }
   };
   auto row = [&](int g, double* scr) {
-    if (kXform) {
-      xn[g] = mat_mul(*r, X->n[g]);
-      xd[g] = X->d[g] + dot(xn[g], *t);
-    }
+    if (kXform) plane_to_a(*X, g, *r, *t, xn[g], xd[g]);
     const Vec3& n = kXform ? xn[g] : pn[g];
     return Row{n.x, n.y, n.z, kXform ? xd[g] : pd[g], 1ull << g, st ? tab + g * st : g == keep ? tab : scr};
   };
@@ -408,9 +410,9 @@ PCORE_FN void note_sep(int* sep, int code) {
 // Leaves at the first vertex strictly inside (the usual answer for a touching pair: -0.1k Ir).
 PCORE_FN bool plane_separates(const Convex& A, const Convex& B, const Mat3& r, const Vec3& t, int code) {
   if (code > 0) {
-    const int g = code - 1;
-    const Vec3 n = mat_mul(r, B.n[g]);
-    const double d = B.d[g] + dot(n, t);
+    Vec3 n;
+    double d;
+    plane_to_a(B, code - 1, r, t, n, d);
     for (int i = 0; i < A.nv; ++i)
       if (plane_dist(n, d, A.v[i]) < 0.0) return false;
   } else {

@@ -176,8 +176,7 @@ PCORE_FN bool overlap_core_warm(const Convex& A, const Convex& B, const Quat& q,
   P.stride_a = P.stride_b = 0;
   for (unsigned m = w.cand_b; m;) {  // classify's row(): the same plane bits
     const int g = pop_lowest(m);
-    P.nb[g] = mat_mul(r, B.n[g]);
-    P.db[g] = B.d[g] + dot(P.nb[g], t);
+    plane_to_a(B, g, r, t, P.nb[g], P.db[g]);
   }
   // the inv vertices' bits as classify gives them, the others all set (their edges have no piece);
   // written out, not through a helper: gcc's code for a shared helper cost ~40 Ir more per pair
