@@ -4,14 +4,8 @@
 # MPI rank, one thread, and prints a markdown table (mean +- sample sd of particle-steps/s, the speed-up,
 # and the BED_STATE lines, which must be the same: the caches change the cost, not the result).
 #   bash bench/bed_cpu/warm_ab.sh WORKDIR [shape ...]     (env: REPS=3 MEASURE=2000)
-set -euo pipefail
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-WORK="$(cd "$1" && pwd)"
-shift
-SHAPES=("${@:-cube}")
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 REPS="${REPS:-3}" MEASURE="${MEASURE:-2000}"
-declare -A RADIUS=([cube]=0.0043301270189221933 [ttet]=0.0042050144333848566 [biluna]=0.0048083350033930224
-  [sphenome]=0.0052705269063011307 [hexp]=0.008336861699178303 [crossp]=0.0084059152886253839)
 rate() { awk '/^Loop time/ {print $12 * $9 / $4}' "$1" | tail -1; }
 stats() { python3 -c 'import sys,statistics as s; v=[float(x) for x in sys.argv[1:]]; print(f"{s.mean(v):.4g} {s.stdev(v) if len(v)>1 else 0:.2g}")' "$@"; }
 echo "Machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load before: $(cut -d' ' -f1 /proc/loadavg); $REPS x $MEASURE steps per variant, alternating, 1 rank, OMP_NUM_THREADS=1"

@@ -67,8 +67,8 @@ double cached_max_section(const pcore::Shape &s)
 
 PairPolyhedronVolume::PairPolyhedronVolume(LAMMPS *lmp) :
     Pair(lmp), omega_max(0.0), kmax(0.0), mmin(0.0), amax(0.0), energy_form(0), limit_damping(0),
-    warm(1), warm_slots(0), kv(nullptr), rest(nullptr), mu(nullptr), ktr(nullptr), dt(0.0), dissipated(0.0),
-    npiece_max(0), dnum(0),
+    warm(1), warm_slots(0), any_polyhedral(1), kv(nullptr), rest(nullptr), mu(nullptr), ktr(nullptr), dt(0.0),
+    dissipated(0.0), npiece_max(0), dnum(0),
     fix_dummy(nullptr), fix_history(nullptr), avec(nullptr)
 {
   single_enable = 1;
@@ -186,6 +186,11 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
   if ((int) omega_world.size() < 3 * nall) omega_world.resize(3 * (nall + nall / 4 + 16));
   for (int k = 0; k < nall; k++)
     pcore::rigid_omega_world(quat[k], angmom[k], &inertia[3 * type[k]], &omega_world[3 * k]);
+  // rotation matrices once per atom (each atom is in many pairs; spheres need none)
+  if (any_polyhedral) {
+    if ((int) rot_world.size() < nall) rot_world.resize(nall + nall / 4 + 16);
+    for (int k = 0; k < nall; k++) rot_world[k] = pcore::quat_to_matrix(q4(quat[k]));
+  }
   const double *omega = omega_world.data();
 
   records.clear();
@@ -227,18 +232,35 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
       // separation caches of the piece pairs (A, B orientation, after the law part of the history)
       double *hcache = &hist[P * P * H];
       for (int s = 0; s < P * P; s++) sc[s] = pcore::separation_cache_load(&hcache[kC * s]);
-      int npc;
-      if (warm && warm_slots) {
-        // warm caches: not trusted at a run's start (shapes may have been redefined since they were
-        // written), rebuilt there and kept even in setup (a cache never changes a result)
-        double *hwarm = &hcache[kC];
-        pcore::WarmCache wc = update_history ? pcore::warm_cache_load(hwarm) : pcore::WarmCache{};
-        npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeFirst, true>(sa, pa, sb, pb, pc, kMaxPairs, sc,
-                                                                               P, &wc);
-        pcore::warm_cache_store(wc, hwarm);
-        if (polyhedron::counted_once(newton_pair, j, nlocal, tag[i], tag[j])) warm_hits += wc.hit;
-      } else
-        npc = pcore::overlap_pieces_cached(sa, pa, sb, pb, pc, kMaxPairs, sc, P);
+      int npc = 0;
+      bool apart = false;
+      if (sa.kind == pcore::SHAPE_SPHERE)
+        npc = pcore::overlap_pieces_cached(sa, pa, sb, pb, pc, kMaxPairs, sc, P);    // the exact lens, no caches
+      else {
+        pcore::ShapePairFrame fr;
+        // false: the core's own bounding-sphere test says apart where the rsq test above did not (rounding)
+        const bool near = pcore::shape_pair_frame(sa, pa, rot_world[a], sb, pb, fr);
+        // A persistent neighbour that its separation caches still show apart: nothing to compute or
+        // store (the caches stay as they are, and a cache shows a pair apart only after a step that
+        // found it apart and zeroed its law history). Not in setup, where the warm caches are rebuilt.
+        apart = near && update_history && pcore::pieces_apart_by_cache(sa, sb, fr, sc, P);
+        if (!apart && warm && warm_slots) {
+          // warm caches: not trusted at a run's start (shapes may have been redefined since they were
+          // written), rebuilt there and kept even in setup (a cache never changes a result)
+          double *hwarm = &hcache[kC];
+          pcore::WarmCache wc = update_history ? pcore::warm_cache_load(hwarm) : pcore::WarmCache{};
+          if (near)
+            npc = pcore::overlap_pieces_cached_frame<pcore::detail::kPathEdgeFirst, true>(
+                sa, pa, sb, pb, fr, rot_world[a], pc, kMaxPairs, sc, P, &wc);
+          pcore::warm_cache_store(wc, hwarm);
+          if (polyhedron::counted_once(newton_pair, j, nlocal, tag[i], tag[j])) warm_hits += wc.hit;
+        } else if (!apart && near)
+          npc = pcore::overlap_pieces_cached_frame(sa, pa, sb, pb, fr, rot_world[a], pc, kMaxPairs, sc, P);
+      }
+      if (apart) {
+        touch[jj] = 0;
+        continue;
+      }
       if (update_history)
         for (int s = 0; s < P * P; s++) pcore::separation_cache_store(sc[s], &hcache[kC * s]);
 
@@ -456,6 +478,8 @@ void PairPolyhedronVolume::init_style()
   type_aref.assign((nt + 1) * (nt + 1), 0.0);
   for (int t = 1; t <= nt; t++)
     for (int u = 1; u <= nt; u++) type_aref[t * (nt + 1) + u] = std::cbrt(type_volume[t] * type_volume[u]);
+  any_polyhedral = 0;
+  for (int t = 1; t <= nt; t++) any_polyhedral |= avec->shapes.shape_of_type(t)->kind != pcore::SHAPE_SPHERE;
   for (int t = 1; t <= nt; t++)
     for (int u = t; u <= nt; u++) {
       const pcore::Shape *s = avec->shapes.shape_of_type(t), *w = avec->shapes.shape_of_type(u);

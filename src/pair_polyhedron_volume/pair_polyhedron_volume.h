@@ -64,6 +64,7 @@ class PairPolyhedronVolume : public Pair {
   int energy_form, limit_damping;
   int warm;                            // use the warm caches (setting; the /kk style carries them only)
   int warm_slots;                      // the history has a warm cache (every shape convex)
+  int any_polyhedral;                  // some atom type has a polyhedral shape (not only spheres)
   double **kv, **rest, **mu, **ktr;    // per type pair; rest = restitution e
   double dt;
   double dissipated;                   // this rank's share of the energy the contacts took out (J)
@@ -93,6 +94,7 @@ class PairPolyhedronVolume : public Pair {
   pcore::LawBodies make_bodies(int a, int b, const pcore::Pose &pa, const pcore::Pose &pb,
                                const double *omega = nullptr) const;
   std::vector<double> omega_world;
+  std::vector<pcore::Mat3> rot_world;    // per atom: quat_to_matrix(quat), once per step (each atom is in many pairs)
   void check_timestep();
   int npieces_of(int type) const;
 };

@@ -36,6 +36,80 @@ PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, c
 }
 }  // namespace detail
 
+// B's pose seen from A for the narrow phase (shape_pair_frame): B's rotation r relative to A (from q)
+// and offset x in A's frame.
+struct ShapePairFrame {
+  Mat3 r;
+  Vec3 x;
+  Quat q;
+};
+// False when the bounding spheres are apart (fr then undefined). ra: A's rotation matrix,
+// quat_to_matrix(pa.q) (the same bits whether made per pair or once per particle by a caller with
+// many pairs per particle).
+PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Mat3& ra, const Shape& B, const Pose& pb,
+                               ShapePairFrame& fr) {
+  const Vec3 dx = pb.x - pa.x;
+  const double rs = A.radius + B.radius;
+  if (dot(dx, dx) > rs * rs) return false;
+  fr.x = mat_mul_t(ra, dx);  // to_frame_of_a's x (rotate_inv is mat_mul_t of this matrix)
+  fr.q = conj(pa.q) * pb.q;
+  fr.r = quat_to_matrix(fr.q);
+  return true;
+}
+
+// True when the separation cache of every piece pair shows it apart (overlap_core_cached's first
+// test; fr from shape_pair_frame): overlap_pieces_cached would return 0 and leave every cache, the
+// warm ones included, as it is. The pair styles skip such a persistent neighbour before they load its
+// warm cache (in a settled bed of flat or elongated particles most pairs inside the bounding spheres
+// are such neighbours). Spheres (no caches): false.
+PCORE_FN bool pieces_apart_by_cache(const Shape& A, const Shape& B, const ShapePairFrame& fr,
+                                    const SeparationCache* cache, int stride) {
+  if (!supported_pair(A.kind, B.kind) || A.kind == SHAPE_SPHERE) return false;
+  for (int k = 0; k < A.npieces; ++k)
+    for (int l = 0; l < B.npieces; ++l)
+      if (!detail::cache_separates(A.piece[k], B.piece[l], fr.r, fr.x, cache[k * stride + l])) return false;
+  return true;
+}
+
+namespace detail {
+// A sphere pair's one entry (0, 0), or none.
+PCORE_FN int overlap_pieces_sphere(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out) {
+  const Contact c = overlap_sphere_sphere(A.sphere_radius, pa.x, B.sphere_radius, pb.x);
+  if (!c.overlap) return 0;
+  out[0].k = 0;
+  out[0].l = 0;
+  out[0].c = c;
+  return 1;
+}
+
+// overlap_pieces_cached's piece loop for polyhedral shapes, in A's frame (r, x, q: shape_pair_frame's;
+// ra: A's rotation matrix, for the results in world axes).
+template <int kPath, bool kWarm>
+PCORE_FN int overlap_pieces_frame(const Shape& A, const Shape& B, const Mat3& r, const Vec3& x, const Quat& q,
+                                  const Mat3& ra, PieceContact* out, int max_out, SeparationCache* cache,
+                                  int stride, WarmCache* warm) {
+  int n = 0;
+  for (int k = 0; k < A.npieces; ++k)
+    for (int l = 0; l < B.npieces; ++l) {
+      Contact c;
+      if (kWarm && cache)
+        overlap_core_cached<kPath, true>(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l],
+                                         &warm[k * stride + l], &q);
+      else if (cache) overlap_core_cached<kPath>(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l]);
+      else overlap_core<true, kPath>(A.piece[k], B.piece[l], r, x, c);
+      if (kPath == kPathEdgeOnly && c.overlap < 0) return -1;
+      if (!c.overlap) continue;
+      if (n < max_out) {
+        out[n].k = k;
+        out[n].l = l;
+        out[n].c = contact_rotate(c, ra);
+        ++n;
+      }
+    }
+  return n;
+}
+}  // namespace detail
+
 // One entry per piece pair with V > 0 (at most max_out), vectors in world axes, centroid relative to
 // x_A. Returns the number written. Spheres: one entry (0,0) for a sphere pair.
 // cache (optional): a SeparationCache per piece pair, cache[k * stride + l] (k of A, l of B; zero-
@@ -47,42 +121,28 @@ PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, c
 // kWarm: warm (with cache: a WarmCache per piece pair, same indexing, zero-initialised like cache) lets
 // a touching piece pair whose classification cannot have changed skip it (overlap_warm.h): the same
 // results, cheaper in a settled packing.
+// overlap_pieces_cached_frame: the same with the pair's frame given (fr from shape_pair_frame, which
+// must have returned true, with ra), for a caller that has it already (one call site of the piece loop
+// each: on a GPU two inlined copies of the kernel in one function would double its stack).
 template <int kPath = detail::kPathEdgeFirst, bool kWarm = false>
 PCORE_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out,
                                    int max_out, SeparationCache* cache, int stride, WarmCache* warm = nullptr) {
   if (!supported_pair(A.kind, B.kind) || max_out <= 0) return 0;
-  if (A.kind == SHAPE_SPHERE) {
-    const Contact c = overlap_sphere_sphere(A.sphere_radius, pa.x, B.sphere_radius, pb.x);
-    if (!c.overlap) return 0;
-    out[0].k = 0;
-    out[0].l = 0;
-    out[0].c = c;
-    return 1;
-  }
+  if (A.kind == SHAPE_SPHERE) return detail::overlap_pieces_sphere(A, pa, B, pb, out);
   Mat3 r;
   Vec3 x;
   Quat q;
   if (!detail::shape_pair_frame(A, pa, B, pb, r, x, q)) return 0;
-  const Mat3 ra = quat_to_matrix(pa.q);
-  int n = 0;
-  for (int k = 0; k < A.npieces; ++k)
-    for (int l = 0; l < B.npieces; ++l) {
-      Contact c;
-      if (kWarm && cache)
-        detail::overlap_core_cached<kPath, true>(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l],
-                                                 &warm[k * stride + l], &q);
-      else if (cache) detail::overlap_core_cached<kPath>(A.piece[k], B.piece[l], r, x, c, cache[k * stride + l]);
-      else detail::overlap_core<true, kPath>(A.piece[k], B.piece[l], r, x, c);
-      if (kPath == detail::kPathEdgeOnly && c.overlap < 0) return -1;
-      if (!c.overlap) continue;
-      if (n < max_out) {
-        out[n].k = k;
-        out[n].l = l;
-        out[n].c = contact_rotate(c, ra);
-        ++n;
-      }
-    }
-  return n;
+  return detail::overlap_pieces_frame<kPath, kWarm>(A, B, r, x, q, quat_to_matrix(pa.q), out, max_out, cache, stride,
+                                                    warm);
+}
+template <int kPath = detail::kPathEdgeFirst, bool kWarm = false>
+PCORE_FN int overlap_pieces_cached_frame(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb,
+                                         const ShapePairFrame& fr, const Mat3& ra, PieceContact* out, int max_out,
+                                         SeparationCache* cache, int stride, WarmCache* warm = nullptr) {
+  if (!supported_pair(A.kind, B.kind) || max_out <= 0) return 0;
+  if (A.kind == SHAPE_SPHERE) return detail::overlap_pieces_sphere(A, pa, B, pb, out);
+  return detail::overlap_pieces_frame<kPath, kWarm>(A, B, fr.r, fr.x, fr.q, ra, out, max_out, cache, stride, warm);
 }
 
 // The cheap part of overlap_pieces_cached (bounding spheres; per piece pair the cache, then the

@@ -233,6 +233,7 @@ inline Convex make_convex_raw(const std::vector<Vec3>& v, const FaceList& faces)
   }
   c.loop_start[c.nf] = k;
   convex_build_edges(c);
+  convex_build_box(c);
   const MassProps mp = mass_properties(v, faces);
   c.volume = mp.volume;
   c.centroid = mp.centroid;
@@ -360,6 +361,7 @@ inline void scale_to_volume(Shape& sh, double volume) {
     c.volume *= s3;
     c.centroid = c.centroid * s;
     c.radius *= s;
+    convex_build_box(c);
   }
   sh.sphere_radius *= s;
   sh.volume = volume;

@@ -408,17 +408,32 @@ PCORE_FN void note_sep(int* sep, int code) {
 
 // True when the plane of code has every vertex of the other body on or outside it (V = 0).
 // Leaves at the first vertex strictly inside (the usual answer for a touching pair: -0.1k Ir).
+// kBox (the separation cache's test, cache_separates: persistent neighbours) first tries the other
+// body's box (Convex::box): when it is entirely outside the plane by more than the rounding of the
+// box's and of any vertex's distance (each below 4.01u (2|d| + 2.74 r) with |d| <= r_A + r_B + |t|;
+// the margin 64u (r_A + r_B + |t|_1) is several times that), every vertex's computed distance is
+// positive, which is the loop's answer: one test instead of N_v for a flat or elongated shape. The
+// kernel's own support-plane test (step 3) does not: its pairs are mostly touching ones, where the
+// box test fails and only costs.
+PCORE_FN bool box_outside(const Vec3& box, const Vec3& n, double d, double margin) {
+  return box.x > 0.0 && -d - (std::fabs(n.x) * box.x + std::fabs(n.y) * box.y + std::fabs(n.z) * box.z) > margin;
+}
+template <bool kBox = false>
 PCORE_FN bool plane_separates(const Convex& A, const Convex& B, const Mat3& r, const Vec3& t, int code) {
+  const double margin =
+      kBox ? 64.0 * kUnit * (A.radius + B.radius + std::fabs(t.x) + std::fabs(t.y) + std::fabs(t.z)) : 0.0;
   if (code > 0) {
     Vec3 n;
     double d;
     plane_to_a(B, code - 1, r, t, n, d);
+    if (kBox && box_outside(A.box, n, d, margin)) return true;
     for (int i = 0; i < A.nv; ++i)
       if (plane_dist(n, d, A.v[i]) < 0.0) return false;
   } else {
     const int f = -code - 1;
     const Vec3 nf = mat_mul_t(r, A.n[f]);
     const double df = A.d[f] - dot(A.n[f], t);
+    if (kBox && box_outside(B.box, nf, df, margin)) return true;
     for (int j = 0; j < B.nv; ++j)
       if (plane_dist(nf, df, B.v[j]) < 0.0) return false;
   }
@@ -905,7 +920,7 @@ namespace detail {
 PCORE_FN bool cache_separates(const Convex& A, const Convex& B, const Mat3& r, const Vec3& x,
                               const SeparationCache& cache) {
   const int code = cache.plane;
-  if ((code > 0 && code <= B.nf) || (code < 0 && -code <= A.nf)) return plane_separates(A, B, r, x, code);
+  if ((code > 0 && code <= B.nf) || (code < 0 && -code <= A.nf)) return plane_separates<true>(A, B, r, x, code);
   if (code == 0 && norm2(cache.axis) > 0.0) return axis_separates(A, B, r, x, cache.axis);
   return false;
 }

@@ -23,6 +23,9 @@ struct Convex {
   unsigned char edge[kMaxEdges][4];
   // vedge[v] bit e: vertex v is an end of edge e (convex_build_edges; the warm path's edge set)
   unsigned long long vedge[kMaxVerts];
+  // max |v.k| over the vertices per body axis: a box about the body origin holding the piece, tighter
+  // than the bounding sphere for flat and elongated pieces (convex_build_box; zero: not built)
+  Vec3 box;
 };
 
 // The vertex after loop entry k of face f (cyclic).
@@ -55,6 +58,17 @@ PCORE_FN void convex_build_edges(Convex& c) {
       ++ne;
     }
   c.ne = ne;
+}
+
+// Fills c.box from the vertices (derived, like the edge table).
+PCORE_FN void convex_build_box(Convex& c) {
+  c.box = {0.0, 0.0, 0.0};
+  for (int i = 0; i < c.nv; ++i) {
+    const double x = std::fabs(c.v[i].x), y = std::fabs(c.v[i].y), z = std::fabs(c.v[i].z);
+    c.box.x = x > c.box.x ? x : c.box.x;
+    c.box.y = y > c.box.y ? y : c.box.y;
+    c.box.z = z > c.box.z ? z : c.box.z;
+  }
 }
 
 enum ShapeKind { SHAPE_CONVEX = 0, SHAPE_COMPOUND = 1, SHAPE_SPHERE = 2 };

@@ -115,6 +115,7 @@ inline Shape deserialise_shape(const std::string& text) {
     for (int f = 0; f <= c.nf; ++f) prev = c.loop_start[f] = r.integer(f == 0 ? 0 : prev, kMaxLoop);
     for (int j = 0; j < c.loop_start[c.nf]; ++j) c.loop[j] = r.integer(0, c.nv > 0 ? c.nv - 1 : 0);
     convex_build_edges(c);  // derived, not stored
+    convex_build_box(c);
     c.volume = r.num();
     c.centroid = r.vec();
     c.radius = r.num();

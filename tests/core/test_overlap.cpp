@@ -400,6 +400,17 @@ void drifting_pair(std::mt19937_64& g, std::uniform_real_distribution<double>& u
   }
 }
 
+// The piece entries got[0..n) equal ref's bit for bit (pieces, V, S, centroid).
+void expect_same_entries(const PieceContact* got, const PieceContact* ref, int n) {
+  for (int m = 0; m < n; ++m) {
+    EXPECT_EQ(got[m].k, ref[m].k);
+    EXPECT_EQ(got[m].l, ref[m].l);
+    EXPECT_EQ(got[m].c.volume, ref[m].c.volume);
+    EXPECT_EQ(vdiff(got[m].c.area_vector, ref[m].c.area_vector), 0.0);
+    EXPECT_EQ(vdiff(got[m].c.centroid, ref[m].c.centroid), 0.0);
+  }
+}
+
 TEST(Overlap, SeparationCacheMatchesUncached) {
   // A drifting pair evaluated step after step with one cache: every result equals overlap_convex's
   // bit for bit (hits return exact zeros only where a plane or axis separates), and the cache gets
@@ -447,13 +458,7 @@ TEST(Overlap, PiecesCachedMatchesUncached) {
           const int nr = overlap_pieces(A, pa, B, pb, ref, kMaxPieces * kMaxPieces);
           const int ng = overlap_pieces_cached(A, pa, B, pb, got, kMaxPieces * kMaxPieces, cache, kMaxPieces);
           ASSERT_EQ(ng, nr) << na << " " << nb;
-          for (int m = 0; m < nr; ++m) {
-            EXPECT_EQ(got[m].k, ref[m].k);
-            EXPECT_EQ(got[m].l, ref[m].l);
-            EXPECT_EQ(got[m].c.volume, ref[m].c.volume);
-            EXPECT_EQ(vdiff(got[m].c.area_vector, ref[m].c.area_vector), 0.0);
-            EXPECT_EQ(vdiff(got[m].c.centroid, ref[m].c.centroid), 0.0);
-          }
+          expect_same_entries(got, ref, nr);
           ++compared;
           for (int k = 0; k < A.npieces; ++k)
             for (int l = 0; l < B.npieces; ++l) {
@@ -505,6 +510,127 @@ TEST(Overlap, PiecesSeparatedCachedAgreesWithKernel) {
     }
   EXPECT_GT(shown, 100);
   EXPECT_GT(not_shown, 100);
+}
+
+TEST(Overlap, BoxTestAgreesWithVertexLoop) {
+  // plane_separates<true> (the separation cache's test: the other body's box first) gives the vertex
+  // loop's answer for every plane of both bodies, along drifting trajectories and for pairs placed
+  // so that a plane passes within a few ulps of a vertex (where only the loop can decide), at scales
+  // 1e-6 .. 1e6 (the boxes come from scale_to_volume: a box left at the unscaled size would claim
+  // separation for pairs that overlap); and the box decides a fair share of the separated cases.
+  std::mt19937_64 g(21);
+  std::uniform_real_distribution<double> u(0.4, 1.1);
+  long planes = 0, separated = 0, by_box = 0;
+  for (const double s : {1e-6, 1.0, 1e6}) {
+    const double vol = 0.125 * s * s * s;
+    for (const char* na : {"cube", "ttet", "sphenome", "hexp", "crossp"})
+      for (const char* nb : {"cube", "biluna", "hexp", "crossp"}) {
+        const Shape A = make_builtin(na, vol), B = make_builtin(nb, vol);
+        for (int k = 0; k < A.npieces; ++k) {
+          const Convex& X = A.piece[k];
+          EXPECT_GT(X.box.x, 0.0);
+          for (int i = 0; i < X.nv; ++i)
+            EXPECT_TRUE(std::fabs(X.v[i].x) <= X.box.x && std::fabs(X.v[i].y) <= X.box.y &&
+                        std::fabs(X.v[i].z) <= X.box.z);
+        }
+        const Convex &PA = A.piece[0], &PB = B.piece[B.npieces - 1];
+        auto check = [&](const Mat3& r, const Vec3& t) {
+          for (int code = -PA.nf; code <= PB.nf; ++code) {
+            if (!code) continue;
+            const bool loop = detail::plane_separates<false>(PA, PB, r, t, code);
+            const bool box = detail::plane_separates<true>(PA, PB, r, t, code);
+            ASSERT_EQ(box, loop) << na << " " << nb << " scale " << s << " code " << code;
+            ++planes;
+            separated += loop;
+            if (code > 0) {
+              Vec3 n;
+              double d;
+              detail::plane_to_a(PB, code - 1, r, t, n, d);
+              by_box += detail::box_outside(PA.box, n, d, 0.0);
+            }
+          }
+        };
+        for (int i = 0; i < 10; ++i)
+          drifting_pair(g, u, A, B, [&](const Pose& pa, const Pose& pb, int) {
+            Quat q;
+            Vec3 t;
+            to_frame_of_a(pa, pb, q, t);
+            check(quat_to_matrix(q), t);
+          });
+        // adversarial: B moved along the normal of its plane g so that the plane passes through A's
+        // vertex with the smallest distance, then nudged by a few ulps either way
+        for (int i = 0; i < 10; ++i) {
+          const Mat3 r = quat_to_matrix(random_quat(g));
+          Vec3 t = random_unit(g) * (0.9 * (PA.radius + PB.radius));
+          const int gpl = int(g() % unsigned(PB.nf));
+          Vec3 n;
+          double d;
+          detail::plane_to_a(PB, gpl, r, t, n, d);
+          double dmin = INFINITY;
+          for (int v = 0; v < PA.nv; ++v) dmin = std::min(dmin, plane_dist(n, d, PA.v[v]));
+          t = t + n * dmin;  // the plane through the nearest vertex (to rounding)
+          for (const double e : {-8.0, -1.0, 0.0, 1.0, 8.0}) check(r, t + n * (e * detail::kUnit * (PA.radius + PB.radius)));
+        }
+      }
+  }
+  EXPECT_GT(planes, 10000);
+  EXPECT_GT(separated, planes / 10);
+  EXPECT_GT(by_box, separated / 10);
+}
+
+TEST(Overlap, PiecesApartByCacheAgreesWithKernel) {
+  // pieces_apart_by_cache (the CPU pair style skips such a neighbour before it loads its warm cache):
+  // whenever it says apart, overlap_pieces_cached returns 0 and changes no cache, separation or warm;
+  // and overlap_pieces_cached_frame, with the frame made by shape_pair_frame from a given rotation
+  // matrix, gives overlap_pieces_cached's entries bit for bit. Drifting trajectories, convex and
+  // compound pairs; both answers must occur.
+  std::mt19937_64 g(13);
+  std::uniform_real_distribution<double> u(0.5, 1.1);
+  int apart = 0, not_apart = 0;
+  const int kP = kMaxPieces * kMaxPieces;
+  for (const char* na : {"cube", "crossp", "hexp"})
+    for (const char* nb : {"crossp", "sphenome", "hexp"}) {
+      const Shape A = make_builtin(na, 0.125), B = make_builtin(nb, 0.125);
+      for (int i = 0; i < 10; ++i) {
+        SeparationCache cache[kP] = {};
+        WarmCache warm[kP] = {};
+        drifting_pair(g, u, A, B, [&](const Pose& pa, const Pose& pb, int step) {
+          const Mat3 ra = quat_to_matrix(pa.q);
+          ShapePairFrame fr;
+          const bool near = shape_pair_frame(A, pa, ra, B, pb, fr);
+          const bool skip = near && pieces_apart_by_cache(A, B, fr, cache, kMaxPieces);
+          SeparationCache c1[kP], c2[kP];
+          WarmCache w1[kP], w2[kP];
+          std::copy(cache, cache + kP, c1);
+          std::copy(cache, cache + kP, c2);
+          std::copy(warm, warm + kP, w1);
+          std::copy(warm, warm + kP, w2);
+          PieceContact p1[kP], p2[kP];
+          const int n1 = overlap_pieces_cached<detail::kPathEdgeFirst, true>(A, pa, B, pb, p1, kP, c1, kMaxPieces, w1);
+          const int n2 = near ? overlap_pieces_cached_frame<detail::kPathEdgeFirst, true>(A, pa, B, pb, fr, ra, p2, kP,
+                                                                                         c2, kMaxPieces, w2)
+                              : 0;
+          ASSERT_EQ(n2, n1) << na << " " << nb << " step " << step;
+          expect_same_entries(p2, p1, n1);
+          if (skip) {
+            ++apart;
+            EXPECT_EQ(n1, 0) << na << " " << nb << " step " << step;
+            for (int s = 0; s < kP; ++s) {
+              EXPECT_EQ(c1[s].plane, cache[s].plane);
+              EXPECT_EQ(vdiff(c1[s].axis, cache[s].axis), 0.0);
+              EXPECT_EQ(w1[s].margin, warm[s].margin);
+              EXPECT_EQ(w1[s].inv_a, warm[s].inv_a);
+            }
+          } else {
+            ++not_apart;
+          }
+          std::copy(c1, c1 + kP, cache);
+          std::copy(w1, w1 + kP, warm);
+        });
+      }
+    }
+  EXPECT_GT(apart, 50);
+  EXPECT_GT(not_apart, 50);
 }
 
 TEST(Overlap, EdgeSeparatedNeighboursGiveZero) {

@@ -172,6 +172,7 @@ inline Convex scaled(const Convex& c, double s) {
   o.centroid = c.centroid * s;
   o.radius = c.radius * s;
   o.volume = c.volume * s * s * s;
+  pcore::convex_build_box(o);  // derived from the vertices, like radius
   return o;
 }
 
