@@ -6,28 +6,15 @@
 #   bash bench/bed_cpu/warm_ab.sh WORKDIR [shape ...]     (env: REPS=3 MEASURE=2000)
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 REPS="${REPS:-3}" MEASURE="${MEASURE:-2000}"
-rate() { awk '/^Loop time/ {print $12 * $9 / $4}' "$1" | tail -1; }
-stats() { python3 -c 'import sys,statistics as s; v=[float(x) for x in sys.argv[1:]]; print(f"{s.mean(v):.4g} {s.stdev(v) if len(v)>1 else 0:.2g}")' "$@"; }
-echo "Machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load before: $(cut -d' ' -f1 /proc/loadavg); $REPS x $MEASURE steps per variant, alternating, 1 rank, OMP_NUM_THREADS=1"
+BUILD="$(cd "${POLYHEDRON_BUILD_DIR:-$REPO/build/polyhedron}" && pwd)"
+ab_header
 echo
 echo "| shape | atoms | warm yes (p-s/s) | warm no (p-s/s) | speed-up | warm share | BED_STATE identical |"
 echo "|---|---|---|---|---|---|---|"
 for s in "${SHAPES[@]}"; do
-  declare -a ry=() rn=()
-  for ((k = 0; k < REPS; k++)); do
-    for w in yes no; do
-      log="$WORK/warm_ab-$s-$w-$k.log"
-      (cd "$WORK" && OMP_NUM_THREADS=1 "$REPO/bin/lmp" -log none -in "$REPO/bench/bed_cpu/in.measure_polyhedra" \
-        -var in "$WORK/$s.restart" -var radius "${RADIUS[$s]}" -var measure "$MEASURE" -var warm "$w" > "$log" 2>&1)
-      if [[ $w == yes ]]; then ry+=("$(rate "$log")"); else rn+=("$(rate "$log")"); fi
-    done
-  done
-  read -r my sy <<< "$(stats "${ry[@]}")"
-  read -r mn sn <<< "$(stats "${rn[@]}")"
-  atoms=$(awk '/^Loop time/ {print $12}' "$WORK/warm_ab-$s-yes-0.log" | tail -1)
-  same=yes
-  ref=$(grep '^BED_STATE' "$WORK/warm_ab-$s-yes-0.log")
-  for f in "$WORK"/warm_ab-"$s"-*.log; do [[ "$(grep '^BED_STATE' "$f")" == "$ref" ]] || same=no; done
-  share=$(awk '/^WARM_SHARE/ {print $2}' "$WORK/warm_ab-$s-yes-0.log")
-  echo "| $s | $atoms | $my +- $sy | $mn +- $sn | $(python3 -c "print(f'{$my/$mn:.3f}')") | ${share:-?} | $same |"
+  ab_shape warm_ab "$s" "$BUILD" "-var warm yes" "$BUILD" "-var warm no"
+  read -r my sy <<< "$AB_A"
+  read -r mn sn <<< "$AB_B"
+  share=$(awk '/^WARM_SHARE/ {print $2}' "$WORK/warm_ab-$s-A-0.log")
+  echo "| $s | $AB_ATOMS | $my +- $sy | $mn +- $sn | $(python3 -c "print(f'{$my/$mn:.3f}')") | ${share:-?} | $AB_SAME |"
 done
