@@ -43,3 +43,12 @@ ab_header() {
   echo "Machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load before: $(cut -d' ' -f1 /proc/loadavg);" \
     "$REPS x $MEASURE steps per variant, alternating, 1 rank, OMP_NUM_THREADS=1"
 }
+# ab_row SHAPE RATIO [EXTRA]: the table row of the last ab_shape: rates of A and B, RATIO ("B/A" or
+# "A/B"), an optional extra cell, and whether the BED_STATE lines agree.
+ab_row() {
+  local ma sa mb sb r
+  read -r ma sa <<< "$AB_A"
+  read -r mb sb <<< "$AB_B"
+  if [[ $2 == B/A ]]; then r=$(python3 -c "print(f'{$mb/$ma:.3f}')"); else r=$(python3 -c "print(f'{$ma/$mb:.3f}')"); fi
+  echo "| $1 | $AB_ATOMS | $ma +- $sa | $mb +- $sb | $r |${3:+ $3 |} $AB_SAME |"
+}

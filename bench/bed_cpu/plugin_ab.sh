@@ -21,7 +21,5 @@ echo "| shape | atoms | A (p-s/s) | B (p-s/s) | speed-up B/A | BED_STATE identic
 echo "|---|---|---|---|---|---|"
 for s in "${SHAPES[@]}"; do
   ab_shape plugin_ab "$s" "$A" "" "$B" ""
-  read -r ma sa <<< "$AB_A"
-  read -r mb sb <<< "$AB_B"
-  echo "| $s | $AB_ATOMS | $ma +- $sa | $mb +- $sb | $(python3 -c "print(f'{$mb/$ma:.3f}')") | $AB_SAME |"
+  ab_row "$s" B/A
 done

@@ -13,8 +13,6 @@ echo "| shape | atoms | warm yes (p-s/s) | warm no (p-s/s) | speed-up | warm sha
 echo "|---|---|---|---|---|---|---|"
 for s in "${SHAPES[@]}"; do
   ab_shape warm_ab "$s" "$BUILD" "-var warm yes" "$BUILD" "-var warm no"
-  read -r my sy <<< "$AB_A"
-  read -r mn sn <<< "$AB_B"
   share=$(awk '/^WARM_SHARE/ {print $2}' "$WORK/warm_ab-$s-A-0.log")
-  echo "| $s | $AB_ATOMS | $my +- $sy | $mn +- $sn | $(python3 -c "print(f'{$my/$mn:.3f}')") | ${share:-?} | $AB_SAME |"
+  ab_row "$s" A/B "${share:-?}"
 done

@@ -233,7 +233,6 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
       double *hcache = &hist[P * P * H];
       for (int s = 0; s < P * P; s++) sc[s] = pcore::separation_cache_load(&hcache[kC * s]);
       int npc = 0;
-      bool apart = false;
       if (sa.kind == pcore::SHAPE_SPHERE)
         npc = pcore::overlap_pieces_cached(sa, pa, sb, pb, pc, kMaxPairs, sc, P);    // the exact lens, no caches
       else {
@@ -243,8 +242,11 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
         // A persistent neighbour that its separation caches still show apart: nothing to compute or
         // store (the caches stay as they are, and a cache shows a pair apart only after a step that
         // found it apart and zeroed its law history). Not in setup, where the warm caches are rebuilt.
-        apart = near && update_history && pcore::pieces_apart_by_cache(sa, sb, fr, sc, P);
-        if (!apart && warm && warm_slots) {
+        if (near && update_history && pcore::pieces_apart_by_cache(sa, sb, fr, sc, P)) {
+          touch[jj] = 0;
+          continue;
+        }
+        if (warm && warm_slots) {
           // warm caches: not trusted at a run's start (shapes may have been redefined since they were
           // written), rebuilt there and kept even in setup (a cache never changes a result)
           double *hwarm = &hcache[kC];
@@ -254,12 +256,8 @@ void PairPolyhedronVolume::compute(int eflag, int vflag)
                 sa, pa, sb, pb, fr, rot_world[a], pc, kMaxPairs, sc, P, &wc);
           pcore::warm_cache_store(wc, hwarm);
           if (polyhedron::counted_once(newton_pair, j, nlocal, tag[i], tag[j])) warm_hits += wc.hit;
-        } else if (!apart && near)
+        } else if (near)
           npc = pcore::overlap_pieces_cached_frame(sa, pa, sb, pb, fr, rot_world[a], pc, kMaxPairs, sc, P);
-      }
-      if (apart) {
-        touch[jj] = 0;
-        continue;
       }
       if (update_history)
         for (int s = 0; s < P * P; s++) pcore::separation_cache_store(sc[s], &hcache[kC * s]);

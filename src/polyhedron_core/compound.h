@@ -18,24 +18,6 @@ PCORE_FN bool supported_pair(int kind_a, int kind_b) {
   return sa == sb;
 }
 
-namespace detail {
-// B's pose in A's frame (rotation r, offset x); false when the bounding spheres are apart.
-// q: the relative quaternion r is made from.
-PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, Mat3& r, Vec3& x,
-                               Quat& q) {
-  const Vec3 dx = pb.x - pa.x;
-  const double rs = A.radius + B.radius;
-  if (dot(dx, dx) > rs * rs) return false;
-  to_frame_of_a(pa, pb, q, x);
-  r = quat_to_matrix(q);
-  return true;
-}
-PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, Mat3& r, Vec3& x) {
-  Quat q;
-  return shape_pair_frame(A, pa, B, pb, r, x, q);
-}
-}  // namespace detail
-
 // B's pose seen from A for the narrow phase (shape_pair_frame): B's rotation r relative to A (from q)
 // and offset x in A's frame.
 struct ShapePairFrame {
@@ -56,6 +38,23 @@ PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Mat3& ra, c
   fr.r = quat_to_matrix(fr.q);
   return true;
 }
+
+namespace detail {
+// shape_pair_frame with A's rotation matrix made here (to_frame_of_a's r, x and q, the same bits).
+PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, Mat3& r, Vec3& x,
+                               Quat& q) {
+  ShapePairFrame fr;
+  if (!pcore::shape_pair_frame(A, pa, quat_to_matrix(pa.q), B, pb, fr)) return false;
+  r = fr.r;
+  x = fr.x;
+  q = fr.q;
+  return true;
+}
+PCORE_FN bool shape_pair_frame(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, Mat3& r, Vec3& x) {
+  Quat q;
+  return shape_pair_frame(A, pa, B, pb, r, x, q);
+}
+}  // namespace detail
 
 // True when the separation cache of every piece pair shows it apart (overlap_core_cached's first
 // test; fr from shape_pair_frame): overlap_pieces_cached would return 0 and leave every cache, the
