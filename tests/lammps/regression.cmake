@@ -54,3 +54,22 @@ bed_regression(bed_heat_stored_sphere stored sphere 32.7128856842 1e-6 0.5595839
 # the whole pipeline at ci size (fill + heat); statistical tolerances (see the header)
 bed_regression(bed_fill_heat_cube fill cube 65.7795938059 0.25 0.6284770717 0.07 220 0.25 4.680851064 0.12)
 bed_regression(bed_fill_heat_sphere fill sphere 32.7128856842 0.25 0.5595839118 0.07 174 0.25 4.142857143 0.12)
+
+# in.bed_fill's checkpoints (-var checkpoint/halt/resume): writing them changes nothing, and a fill
+# stopped at the first checkpoint of every loop phase and resumed ends in the same bits as one that
+# never stopped (bed.data byte-identical, also on 2 ranks); bad resumes are refused. ~30 s each (3
+# fills' worth of steps).
+# The /kk variant runs on the host backends only: on CUDA the atomic force sums have no fixed order.
+function(fill_resume_test name)
+  cmake_parse_arguments(T "" "" "LABELS;ARGS" ${ARGN})
+  add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fill_resume.py ${T_ARGS})
+  set_tests_properties(${name} PROPERTIES LABELS "lammps;regression;${T_LABELS}" ENVIRONMENT "${LMP_ENV}")
+endfunction()
+fill_resume_test(regression.bed_fill_resume ARGS --work ${TMP}/fill_resume)
+if(LAMMPS_WITH_MPI)
+  fill_resume_test(mpi.bed_fill_resume_two_ranks LABELS mpi ARGS --work ${TMP}/fill_resume_np2 --np 2)
+endif()
+if(POLYHEDRON_KOKKOS AND NOT LAMMPS_KOKKOS_CUDA)
+  fill_resume_test(regression.bed_fill_resume_kk LABELS kokkos ARGS --work ${TMP}/fill_resume_kk
+    -- -k on t 1 -sf kk -pk kokkos neigh half newton off)
+endif()
