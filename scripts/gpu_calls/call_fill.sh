@@ -2,7 +2,7 @@
 # The paper-size bed_fill on one GPU (issue #6's last benchmark; session 15), in segments: each call runs
 # examples/inputs/in.bed_fill -var size paper through the /kk styles until DEADLINE, with a checkpoint
 # every CKPT chunks in build/fill-SIZE-SHAPE/ (ignored, so it stays on a warm machine between calls),
-# and the next call resumes from it (-var resume yes). A checkpoint of a 1e5-particle bed is ~180 MB,
+# and the next call resumes from it (-var resume yes). A checkpoint restart of a 1e5-particle bed is ~180 MB (two slots on disk),
 # too big to come back through $OUT: the segments must run back to back on one warm machine (it is
 # kept ~30 s after a call, at most 30 min). The fill's wall time is the sum of the segments' (each
 # resume repeats one setup and the time since the last checkpoint: CKPT x chunk steps at most).

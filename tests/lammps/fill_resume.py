@@ -10,8 +10,10 @@
    wave, the last wave's fall, wave coming to rest, settle stage 1, settle stage 2) and the next
    resumed from it (-var resume yes), the last one to the end: each stop must be where the log of 2
    says, and the final bed.data byte-identical to 1;
-4. bad resumes stop with BED_FILL_ERROR: no checkpoint, a checkpoint of another shape, a state file
-   whose step is not the restart's.
+4. bad resumes stop with BED_FILL_ERROR: no checkpoint, a checkpoint of another seed, a state file
+   whose step is not that of the restart it names;
+5. a checkpoint being written when the job dies leaves the previous one usable: the restart slot
+   after the newest is truncated (a partial write), and the fill still resumes from the newest.
 Every run of one check uses the same rank count (--np): LAMMPS's restart puts the atoms back on the
 ranks in the order they were written, so the identity holds on several ranks too (measured on 2).
 ke_wave is lowered (2e-7 J) so that the last wave needs the "rest" loop, whose resume is tested too.
@@ -95,6 +97,11 @@ def main():
         if resume and not re.search(r"^BED_RESUME step \d+", r.stdout, re.M):
             problems.append("no BED_RESUME line in a resumed run")
         done, resume = n, ["-var", "resume", "yes"]
+        # the job "died" while writing the next checkpoint: the slot the state does not name is cut short
+        slot = re.search(r"r_slot string ([ab])", open(os.path.join(dirs["chain"], "fill.state")).read())
+        other = os.path.join(dirs["chain"], f"fill-{'b' if slot and slot.group(1) == 'a' else 'a'}.restart")
+        if os.path.exists(other):
+            os.truncate(other, os.path.getsize(other) // 2)
     r = lmp(extra, base + ["-var", "out", dirs["chain"], "-var", "checkpoint", str(a.every)] + resume)
     if "BED_PACKING" not in r.stdout:
         problems.append("the last resumed run did not finish the fill")
@@ -120,7 +127,7 @@ def main():
     with open(state, "w") as f:
         f.write(re.sub(r"r_step string (\d+)", lambda m: f"r_step string {int(m.group(1)) + 1}", text))
     r = lmp(extra, base + ["-var", "resume", "yes", "-var", "out", dirs["chain"]], expect_ok=False)
-    if r.returncode == 0 or not re.search(r"BED_FILL_ERROR .*fill.restart is at step \d+ but fill.state at \d+", r.stdout):
+    if r.returncode == 0 or not re.search(r"BED_FILL_ERROR .*fill-[ab].restart is at step \d+ but fill.state says \d+", r.stdout):
         problems.append("a state file of another step was not refused")
 
     if problems:
