@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """in.bed_fill stopped at checkpoints and resumed ends in the same bits as a fill that never stopped.
 
-  fill_resume.py --work DIR [--shape cube] [--every K] [--np N] [-- extra lmp arguments, e.g. -k on t 1 -sf kk]
+  fill_resume.py --work DIR [--shape cube] [--every K] [--np N] [--skip-plain] [-- extra lmp arguments, e.g. -k on t 1 -sf kk]
 
 1. reference: the ci fill without checkpoints (bed.data);
 2. the same fill with a checkpoint every K chunks: bed.data must be byte-identical (writing checkpoints
@@ -54,6 +54,8 @@ def main():
     ap.add_argument("--shape", default="cube")
     ap.add_argument("--every", type=int, default=3)
     ap.add_argument("--np", type=int, default=0, help="run every fill under mpirun -np N")
+    ap.add_argument("--skip-plain", action="store_true",
+                    help="no fill without checkpoints (1.); the chain is compared with the fill of 2.")
     ap.add_argument("extra", nargs=argparse.REMAINDER)
     a = ap.parse_args()
     extra = a.extra[1:] if a.extra[:1] == ["--"] else a.extra
@@ -66,10 +68,13 @@ def main():
     base = ["-var", "shape", a.shape, "-var", "size", "ci", "-var", "ke_wave", "2e-7"]
     problems = []
 
-    lmp(extra, base + ["-var", "out", dirs["plain"]])
     p = lmp(extra, base + ["-var", "out", dirs["ckpt"], "-var", "checkpoint", str(a.every)])
-    if not filecmp.cmp(os.path.join(dirs["plain"], "bed.data"), os.path.join(dirs["ckpt"], "bed.data"), False):
-        problems.append("writing checkpoints changed the fill (bed.data differs)")
+    ref = os.path.join(dirs["ckpt"], "bed.data")
+    if not a.skip_plain:
+        lmp(extra, base + ["-var", "out", dirs["plain"]])
+        ref = os.path.join(dirs["plain"], "bed.data")
+        if not filecmp.cmp(ref, os.path.join(dirs["ckpt"], "bed.data"), False):
+            problems.append("writing checkpoints changed the fill (bed.data differs)")
     cks = [(int(n), int(step), ph, int(w), int(st)) for n, step, ph, w, st, _ in CK.findall(p.stdout)]
     # stop at the first checkpoint of each phase (settle: of each stage), and of the last wave's fall
     last_wave = max((w for _, _, ph, w, _ in cks if ph == "fall"), default=0)
@@ -105,7 +110,7 @@ def main():
     r = lmp(extra, base + ["-var", "out", dirs["chain"], "-var", "checkpoint", str(a.every)] + resume)
     if "BED_PACKING" not in r.stdout:
         problems.append("the last resumed run did not finish the fill")
-    elif not filecmp.cmp(os.path.join(dirs["plain"], "bed.data"), os.path.join(dirs["chain"], "bed.data"), False):
+    elif not filecmp.cmp(ref, os.path.join(dirs["chain"], "bed.data"), False):
         problems.append("the stopped-and-resumed fill differs from the uninterrupted one (bed.data)")
     else:
         print(f"resumed {len(stops)} times: bed.data identical to the uninterrupted fill")

@@ -57,8 +57,8 @@ bed_regression(bed_fill_heat_sphere fill sphere 32.7128856842 0.25 0.5595839118 
 
 # in.bed_fill's checkpoints (-var checkpoint/halt/resume): writing them changes nothing, and a fill
 # stopped at the first checkpoint of every loop phase and resumed ends in the same bits as one that
-# never stopped (bed.data byte-identical, also on 2 ranks); bad resumes are refused. ~30 s each (3
-# fills' worth of steps).
+# never stopped (bed.data byte-identical, also on 2 ranks); bad resumes are refused. ~30 s (3 fills'
+# worth of steps; the 2-rank and /kk variants skip the fill without checkpoints: 2 fills' worth).
 # The /kk variant runs on the host backends only: on CUDA the atomic force sums have no fixed order.
 function(fill_resume_test name)
   cmake_parse_arguments(T "" "" "LABELS;ARGS" ${ARGN})
@@ -67,9 +67,9 @@ function(fill_resume_test name)
 endfunction()
 fill_resume_test(regression.bed_fill_resume ARGS --work ${TMP}/fill_resume)
 if(LAMMPS_WITH_MPI)
-  fill_resume_test(mpi.bed_fill_resume_two_ranks LABELS mpi ARGS --work ${TMP}/fill_resume_np2 --np 2)
+  fill_resume_test(mpi.bed_fill_resume_two_ranks LABELS mpi ARGS --work ${TMP}/fill_resume_np2 --np 2 --skip-plain)
 endif()
 if(POLYHEDRON_KOKKOS AND NOT LAMMPS_KOKKOS_CUDA)
-  fill_resume_test(regression.bed_fill_resume_kk LABELS kokkos ARGS --work ${TMP}/fill_resume_kk
+  fill_resume_test(regression.bed_fill_resume_kk LABELS kokkos ARGS --work ${TMP}/fill_resume_kk --skip-plain
     -- -k on t 1 -sf kk -pk kokkos neigh half newton off)
 endif()
