@@ -3,7 +3,11 @@
 # examples/inputs, then collect one summary table with python/post (bin/poly-post): ETC, solid fraction,
 # mean contact area, isotropy, coordination, relaxation time per shape.
 #   examples/run_all_shapes.sh [--size ci|paper] [--shapes "cube ttet ..."] [--out DIR] [--np N]
-# Defaults: --size ci, all seven shapes, --out build/beds-<size>, --np 1 (MPI ranks per LAMMPS run).
+#                              [--checkpoint K] [--resume]
+# Defaults: --size ci, all seven shapes, --out build/beds-<size>, --np 1 (MPI ranks per LAMMPS run),
+# --checkpoint 0 at ci size and 5 at paper size (in.bed_fill -var checkpoint: a restart every K chunks).
+# --resume (the same command again after a batch job was killed): a shape whose fill wrote its bed is
+# not filled again, a fill with a checkpoint continues from it (-var resume yes), the others start.
 # Each shape's files land in OUT/<shape>/ (bed.restart, bed.data, bed.dump, heatflow.txt, profile.txt,
 # contacts.dump, contact_stats.txt, bed_heat_summary.json, fill.log, heat.log), the post-processing in
 # OUT/post/ and the table in OUT/table.{csv,md,json} and OUT/table_etc.png.
@@ -13,18 +17,23 @@ SIZE=ci
 SHAPES="cube ttet biluna sphenome hexp crossp sphere"
 OUT=""
 NP=1
+CKPT=""
+RESUME=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --size) SIZE="$2"; shift 2 ;;
     --shapes) SHAPES="$2"; shift 2 ;;
     --out) OUT="$2"; shift 2 ;;
     --np) NP="$2"; shift 2 ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    --checkpoint) CKPT="$2"; shift 2 ;;
+    --resume) RESUME=1; shift ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "run_all_shapes: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 [[ "$SIZE" == ci || "$SIZE" == paper ]] || { echo "run_all_shapes: --size must be ci or paper, got '$SIZE'" >&2; exit 2; }
 OUT="${OUT:-$REPO/build/beds-$SIZE}"
+if [[ -z "$CKPT" ]]; then [[ "$SIZE" == paper ]] && CKPT=5 || CKPT=0; fi
 mkdir -p "$OUT/post"
 INPUTS="$REPO/examples/inputs"
 LMP=("$REPO/bin/lmp")
@@ -43,8 +52,16 @@ lmp_run() {  # lmp_run LOG ARGS...: run quietly, show the tagged lines, stop wit
 for s in $SHAPES; do
   d="$OUT/$s"; mkdir -p "$d"
   t0=$SECONDS
-  echo "== $s: fill ($SIZE)"
-  lmp_run "$d/fill.log" -in "$INPUTS/in.bed_fill" -var shape "$s" -var size "$SIZE" -var out "$d"
+  fill=(-var checkpoint "$CKPT")
+  if [[ $RESUME == 1 && -f "$d/fill.log" ]] && grep -q '^BED_WRITTEN' "$d/fill.log"; then
+    echo "== $s: fill done earlier ($d/fill.log)"; fill=()
+  elif [[ $RESUME == 1 && -f "$d/fill.state" ]]; then
+    echo "== $s: fill ($SIZE), resumed from its checkpoint"; fill+=(-var resume yes)
+    n=1; while [[ -f "$d/fill.log.$n" ]]; do n=$((n + 1)); done; mv "$d/fill.log" "$d/fill.log.$n" 2>/dev/null || true
+  else
+    echo "== $s: fill ($SIZE)"
+  fi
+  [[ ${#fill[@]} -gt 0 ]] && lmp_run "$d/fill.log" -in "$INPUTS/in.bed_fill" -var shape "$s" -var size "$SIZE" -var out "$d" "${fill[@]}"
   echo "== $s: heat ($SIZE)"
   lmp_run "$d/heat.log" -in "$INPUTS/in.bed_heat" -var size "$SIZE" -var out "$d"
   # bed height and cross-section of this run, from the deck's own summary
