@@ -109,7 +109,7 @@ KOKKOS_INLINE_FUNCTION int PairPolyhedronVolumeKernel<DeviceType>::screen(const 
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
-template <int MAXPC, bool kWarm>
+template <int MAXPC, bool kWarm, int kPath>
 KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const int c, EV_FLOAT &ev) const
 {
   static_assert(!kWarm || MAXPC == 1, "warm caches are kept for convex shapes only");
@@ -122,12 +122,11 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const i
   int npc, hit = 0;
   if (kWarm) {
     pcore::WarmCache wc = load_warm(ps);
-    npc = pcore::overlap_pieces_cached<pcore::detail::kPathEdgeFirst, true>(shape_of(ps.a), pa, shape_of(ps.b), pb, pc,
-                                                                           MAXPC, sc, P, &wc);
+    npc = pcore::overlap_pieces_cached<kPath, true>(shape_of(ps.a), pa, shape_of(ps.b), pb, pc, MAXPC, sc, P, &wc);
     store_warm(ps.i, ps.jj, wc);    // also in setup, as the CPU style (a cache never changes a result)
     hit = wc.hit;
   } else
-    npc = pcore::overlap_pieces_cached(shape_of(ps.a), pa, shape_of(ps.b), pb, pc, MAXPC, sc, P);
+    npc = pcore::overlap_pieces_cached<kPath>(shape_of(ps.a), pa, shape_of(ps.b), pb, pc, MAXPC, sc, P);
   if (update_history) store_caches(ps, sc);
   if (count_stats) stat(rec_base + c) = counted_once(ps) ? (npc > 0 ? 1 : 0) | (hit ? 2 : 0) : 0;
   apply(c, ps, pa, pb, pc, npc, ev);
@@ -340,6 +339,12 @@ PairPolyhedronVolumeKokkos<DeviceType>::PairPolyhedronVolumeKokkos(LAMMPS *lmp) 
   // history traffic and the hit/miss divergence cost more than the saved work, docs/dev/kokkos.md);
   // POLYHEDRON_KK_WARM=0: off everywhere.
   // Results are the same either way.
+  // A/B switch of the narrow-phase path for touching convex pairs (session 15: a settled 1e5 cube bed
+  // ran 3.3x slower on an H200 than with the code of session 7, whose kernel had no edge path yet):
+  // POLYHEDRON_KK_PATH=clip runs the fused convex kernel with the clipper alone (TagConvexClip; not with
+  // the split or the warm kernels, which it switches off). Results are the same either way.
+  const char *pth = getenv("POLYHEDRON_KK_PATH");
+  clip_only = pth && std::strcmp(pth, "clip") == 0;
   const char *wm = getenv("POLYHEDRON_KK_WARM");
   warm_env = (wm && (wm[0] == '0' || wm[0] == '1')) ? wm[0] - '0' : -1;
   count_stats = 0;
@@ -524,7 +529,8 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
   // compute pair reads pvector only on the steps it has energy tallied for (ComputePair::compute_vector
   // stops otherwise): count there only, so other steps pay no extra reduction
   k.count_stats = count_stats && eflag_global;
-  const bool warm_kk = warm && warm_slots && (warm_env == 1 || (warm_env < 0 && execution_space == Host));
+  const bool warm_kk =
+      !clip_only && warm && warm_slots && (warm_env == 1 || (warm_env < 0 && execution_space == Host));
 
   // kernel 1: candidates (rerun once with a larger buffer when they do not fit)
   const int inum = list->inum;
@@ -581,7 +587,9 @@ template <class DeviceType> void PairPolyhedronVolumeKokkos<DeviceType>::compute
   // compacted; their records follow the others. Compounds: the fused kernel.
   EV_FLOAT ev;
   int nrec = ncand;
-  if (ncand > 0 && split_on && npiece_max == 1 && !launch_bounded) {
+  if (ncand > 0 && npiece_max == 1 && clip_only)
+    Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, typename K::TagConvexClip>(0, ncand), k, ev);
+  else if (ncand > 0 && split_on && npiece_max == 1 && !launch_bounded) {
     if ((int) d_defer.extent(0) < ncand) {
       const int n = ncand + ncand / 4 + 16;
       d_defer = Kokkos::View<int *, DeviceType>("polyhedron/volume/kk:defer", n);

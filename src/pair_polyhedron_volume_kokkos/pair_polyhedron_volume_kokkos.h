@@ -118,7 +118,10 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   // kernel's local-memory stack shrinks by the 63 unused PieceContact entries, ~9.6 KB per thread).
   // kWarm (MAXPC = 1): the pair's warm cache is tried first (pcore's overlap_warm.h: the same bits as
   // without it, cheaper for a touching pair whose classification cannot have changed), as the CPU style
-  template <int MAXPC, bool kWarm = false> KOKKOS_INLINE_FUNCTION void pair(const int c, EV_FLOAT &ev) const;
+  // kPath: the core's path for touching pairs (edge kernel first, or the clipper alone: TagConvexClip,
+  // POLYHEDRON_KK_PATH=clip, an A/B switch for the GPU; the same results either way)
+  template <int MAXPC, bool kWarm = false, int kPath = pcore::detail::kPathEdgeFirst>
+  KOKKOS_INLINE_FUNCTION void pair(const int c, EV_FLOAT &ev) const;
   // the split convex path: geometry_pass() (the core's edge kernel alone: a kernel without the clipper,
   // the law or the atomics, so far fewer registers) writes the contact to geom; law_pass() applies the
   // law to it; a pair geometry_pass() cannot take (not in general position) is marked in defer and runs
@@ -134,8 +137,13 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   struct TagConvexLaw {};
   struct TagConvexWarm {};
   struct TagConvexGeomWarm {};
+  struct TagConvexClip {};
   KOKKOS_INLINE_FUNCTION void operator()(TagConvex, const int c, EV_FLOAT &ev) const { pair<1>(c, ev); }
   KOKKOS_INLINE_FUNCTION void operator()(TagConvexWarm, const int c, EV_FLOAT &ev) const { pair<1, true>(c, ev); }
+  KOKKOS_INLINE_FUNCTION void operator()(TagConvexClip, const int c, EV_FLOAT &ev) const
+  {
+    pair<1, false, pcore::detail::kPathClipOnly>(c, ev);
+  }
   KOKKOS_INLINE_FUNCTION void operator()(TagPieces, const int c, EV_FLOAT &ev) const
   {
     pair<pcore::kMaxPieces * pcore::kMaxPieces>(c, ev);
@@ -272,6 +280,7 @@ template <class DeviceType> class PairPolyhedronVolumeKokkos : public PairPolyhe
   int screen_on;         // the screening pass before the pair kernel (POLYHEDRON_KK_SCREEN=0: off)
   int split_on;          // the split convex kernels (POLYHEDRON_KK_SPLIT=1..3; 0, the default: fused)
   int warm_env;          // POLYHEDRON_KK_WARM: -1 unset (warm kernels on host backends only), 0 off, 1 on
+  int clip_only;         // POLYHEDRON_KK_PATH=clip: the fused convex kernel with the clipper alone
   int count_stats;       // a compute pair exists: count touching pairs and warm hits (pvector [3], [4])
 
   Kokkos::View<pcore::LawParams **, DeviceType> d_law;

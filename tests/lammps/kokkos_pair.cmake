@@ -77,6 +77,15 @@ foreach(c bed box)
   set_tests_properties(lammps.kokkos_pair_${c}_kk_warm${KK_WARM_OTHER} PROPERTIES FIXTURES_REQUIRED kokkos_pair_${c}
     ENVIRONMENT "${LMP_ENV};POLYHEDRON_KK_WARM=${KK_WARM_OTHER}")
 endforeach()
+# the clipper-only path of the fused convex kernel (POLYHEDRON_KK_PATH=clip, the GPU A/B switch of
+# session 15; docs/dev/kokkos.md) on the same references
+foreach(c bed box)
+  deck_test(lammps.kokkos_pair_${c}_kk_clip LABELS kokkos ARGS
+    --count "14:^KKPAIR_OK" --reject "KKPAIR_BAD" ${KK_USED}
+    -- ${KK_ARGS} newton off -in ${KK_DECK} ${VARS} -var case ${c} -var mode compare)
+  set_tests_properties(lammps.kokkos_pair_${c}_kk_clip PROPERTIES FIXTURES_REQUIRED kokkos_pair_${c}
+    ENVIRONMENT "${LMP_ENV};POLYHEDRON_KK_PATH=clip")
+endforeach()
 # the tiled periodic bed (lammps.tile_periodic_bed) through the /kk styles: the data-file round trip
 # of atom_style polyhedron/kk and the seams
 deck_test(lammps.kokkos_tile_periodic_bed LABELS kokkos ARGS --expect "^TILE_OK " --reject "TILE_BAD"

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# The GPU regression of session 15, bisected in one call (fresh machine, ~560 s; written in session 15).
+# On an H200 a settled 1e5 cube bed ran at 1.5e7 particle-steps/s with this tree (and with 4b26b7a),
+# 4.9e7 with 18ab2a5 (the code of sessions 6/7), Pair 6.2 s against 1.65 s per 1 000 steps. The CPU
+# proxies do not show it (scalar callgrind of a touching cube pair: 6 185 Ir now, 7 241 then; nvcc: 255
+# registers either way). Right after 18ab2a5 two branches were merged: the edge kernel (1ee4398) and
+# the clipper restrictions (2ae0433, kernel-pass3). This call measures, alternating on one card:
+#   1. 18ab2a5, 2ae0433 and 1ee4398 (history layout 2) on one bed settled by 18ab2a5;
+#   2. this tree, default against POLYHEDRON_KK_PATH=clip (the fused kernel with the clipper alone),
+#      split2 and warm, on a bed settled by this tree (layout 3).
+# Needs in .carry/: the deps packs (scripts/pack_deps.sh, scripts/pack_cuda_deps.sh) and
+#   for c in 18ab2a5 2ae0433 1ee4398; do mkdir -p .carry/ab-$c && git archive $c | tar -x -C .carry/ab-$c; done
+cd "$(dirname "$0")/../.." || exit 1
+CALL=s15
+DEADLINE=${DEADLINE:-560}
+source scripts/gpu_calls/common.sh
+nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
+r=0.0043301270189221933 old=.carry/ab-18ab2a5
+# (a CPU smoke test of this script: S15_KK="-k on t 1 -sf kk -pk kokkos neigh half newton off" NX=8 NZ=4
+#  SETTLE=200 MEASURE=50, with the three build/ab-* plugins built beforehand)
+KK=${S15_KK:-$KK} NX=${NX:-50} NZ=${NZ:-40} SETTLE=${SETTLE:-20000} MEASURE=${MEASURE:-1000}
+# this tree: prebuilt deps, plugin, the clip-path test on CUDA (+ its CPU reference fixture)
+if [[ ! -f build/polyhedron/plugin/polyhedronplugin.so ]]; then
+  CTEST_REGEX="kokkos_pair_bed_kk_clip$" OUT="$L/build" timeout "$(left 380)" bash scripts/gpu_build_and_test.sh \
+    > "$L/build-and-test.txt" 2>&1
+  echo "build-and-test rc=$? at ${SECONDS}s"; cat "$L/build/times.txt" 2>/dev/null
+  grep -E "Test +#|tests passed" "$L/build/ctest-kokkos.txt" 2>/dev/null
+fi
+# the three old trees' plugins, side by side
+pids=()
+for c in 18ab2a5 2ae0433 1ee4398; do
+  [[ -f build/ab-$c/plugin/polyhedronplugin.so ]] && continue
+  AB_SRC=.carry/ab-$c AB_BUILD=build/ab-$c OUT="$L/ab-$c" timeout "$(left 280)" bash scripts/gpu_ab.sh build &
+  pids+=($!)
+done
+[[ ${#pids[@]} -gt 0 ]] && wait "${pids[@]}"   # (a bare wait would also wait for common.sh's tee)
+echo "old plugins built at ${SECONDS}s"
+lmp_with() {  # lmp_with BUILD LOG ARGS...: this repository's LAMMPS with that build's plugin
+  local b=$1 log=$2; shift 2
+  POLYHEDRON_BUILD_DIR=$b timeout "$(left 15)" bin/lmp -log none $KK "$@" > "$log" 2>&1
+}
+# 1. the old trees on a layout-2 bed settled by 18ab2a5 (its own decks: the old pair_style syntax)
+lmp_with build/ab-18ab2a5 "$L/settle-old.txt" -in $old/bench/bed_cpu/in.settle_polyhedra -var shape cube \
+  -var radius $r -var nx $NX -var nz $NZ -var settle $SETTLE -var out /tmp/old.restart
+rate "settle 18ab2a5" "$L/settle-old.txt"
+for rep in 1 2; do
+  for c in 18ab2a5 2ae0433 1ee4398; do
+    [[ -f /tmp/old.restart && $(left 200) -gt 0 ]] || break 2
+    lmp_with build/ab-$c "$L/old-$c-$rep.txt" -in $old/bench/bed_cpu/in.measure_polyhedra -var in /tmp/old.restart \
+      -var radius $r -var measure $MEASURE
+    rate "measure cube $c" "$L/old-$c-$rep.txt"
+    [[ $rep == 1 ]] && grep -E "^(Pair|Modify) |^BED_STATE" "$L/old-$c-$rep.txt" | sed "s/^/  $c: /"
+  done
+done
+# 2. this tree's variants on its own bed (settled with the clip path: the same bits as the default)
+POLYHEDRON_KK_PATH=clip lmp_with build/polyhedron "$L/settle-new.txt" -in bench/bed_cpu/in.settle_polyhedra \
+  -var shape cube -var radius $r -var nx $NX -var nz $NZ -var settle $SETTLE -var out /tmp/new.restart
+rate "settle new (clip)" "$L/settle-new.txt"
+for rep in 1 2; do
+  for v in X=0 POLYHEDRON_KK_PATH=clip POLYHEDRON_KK_SPLIT=2 "POLYHEDRON_KK_WARM=1 POLYHEDRON_KK_SPLIT=2"; do
+    [[ -f /tmp/new.restart && $(left 20) -gt 0 ]] || break 2
+    n=$(echo "$v" | tr ' =' '__')
+    env $v POLYHEDRON_BUILD_DIR=build/polyhedron timeout "$(left 10)" bin/lmp -log none $KK \
+      -in bench/bed_cpu/in.measure_polyhedra -var in /tmp/new.restart -var radius $r -var measure $MEASURE > "$L/new-$n-$rep.txt" 2>&1
+    rate "measure cube new $v" "$L/new-$n-$rep.txt"
+    [[ $rep == 1 ]] && grep -E "^(Pair|Modify) |^BED_STATE|^WARM_SHARE" "$L/new-$n-$rep.txt" | sed "s/^/  $v: /"
+  done
+done
+echo "s15 done at ${SECONDS}s"
