@@ -334,17 +334,17 @@ PairPolyhedronVolumeKokkos<DeviceType>::PairPolyhedronVolumeKokkos(LAMMPS *lmp) 
   // The default stays fused until the split is measured faster on a GPU (docs/dev/kokkos.md).
   const char *sp = getenv("POLYHEDRON_KK_SPLIT");
   split_on = (sp && sp[0] >= '0' && sp[0] <= '3') ? sp[0] - '0' : 0;
+  // A/B switch of the narrow-phase path for touching convex pairs (session 15: a settled 1e5 cube bed
+  // ran 3.3x slower on an H200 than with the code of session 7, whose kernel had no edge path yet):
+  // POLYHEDRON_KK_PATH=clip runs the fused convex kernel with the clipper alone (TagConvexClip; it takes
+  // precedence over the split, warm and launch-bounded kernels). Results are the same either way.
+  const char *pth = getenv("POLYHEDRON_KK_PATH");
+  clip_only = pth && std::strcmp(pth, "clip") == 0;
   // the warm-cache kernels (pair_style ... warm yes, every shape convex): on host backends by default;
   // on a GPU only with POLYHEDRON_KK_WARM=1 (measured ~12 % slower there on an H200: the cache's
   // history traffic and the hit/miss divergence cost more than the saved work, docs/dev/kokkos.md);
   // POLYHEDRON_KK_WARM=0: off everywhere.
   // Results are the same either way.
-  // A/B switch of the narrow-phase path for touching convex pairs (session 15: a settled 1e5 cube bed
-  // ran 3.3x slower on an H200 than with the code of session 7, whose kernel had no edge path yet):
-  // POLYHEDRON_KK_PATH=clip runs the fused convex kernel with the clipper alone (TagConvexClip; not with
-  // the split or the warm kernels, which it switches off). Results are the same either way.
-  const char *pth = getenv("POLYHEDRON_KK_PATH");
-  clip_only = pth && std::strcmp(pth, "clip") == 0;
   const char *wm = getenv("POLYHEDRON_KK_WARM");
   warm_env = (wm && (wm[0] == '0' || wm[0] == '1')) ? wm[0] - '0' : -1;
   count_stats = 0;
