@@ -71,6 +71,9 @@ FLAGS=(-std=c++17 -O2 -arch=sm_90 -expt-extended-lambda -Wext-lambda-captures-th
 # POLYHEDRON_CUDA_CHECK_FLAGS: extra nvcc flags, e.g. "--resource-usage" (registers/stack per kernel in the logs)
 read -r -a _extra <<< "${POLYHEDRON_CUDA_CHECK_FLAGS:-}"
 FLAGS+=("${_extra[@]}")
+# the PTX is kept for the outlining check below
+mkdir -p "$WORK/keep"
+FLAGS+=(--keep "--keep-dir=$WORK/keep")
 mapfile -t SOURCES < <(ls "$REPO"/src/*/*_kokkos.cpp 2>/dev/null; echo "$REPO/src/plugin/polyhedron_plugin.cpp")
 # POLYHEDRON_CUDA_CHECK_ONLY=REGEX: only the sources matching it (a quick check of one edited file)
 if [[ -n "${POLYHEDRON_CUDA_CHECK_ONLY:-}" ]]; then
@@ -89,4 +92,19 @@ if [[ -f "$WORK/failed" ]]; then
   for l in "$WORK"/*.log; do grep -q -i "error" "$l" && { echo "---- $(basename "$l" .log)"; grep -i -B2 -A6 "error" "$l" | head -60; }; done
   exit 1
 fi
-echo "check_cuda_compile: OK"
+# No device function of ours may be outlined (a .func in the PTX): nvcc outlined overlap_pieces_cached
+# once it had two callers, and the fused convex pair kernel ran 3.3x slower on an H200 for that call
+# (src/polyhedron_core/config.h, PCORE_ENTRY_FN). Kokkos's and CUDA's own .func (e.g. printf) are fine.
+funcs=$(grep -h -E '^\.((visible|weak) \.)?func' "$WORK"/keep/*.ptx 2>/dev/null | grep -o -E '_Z[A-Za-z0-9_]+' | sort -u || true)
+# ours: a function of namespace pcore or LAMMPS_NS (Kokkos's exec_range of one of our functors is
+# Kokkos's: reported, not failed; the whole kernel body is then inside that one call)
+outlined=$(echo "$funcs" | grep -E '^_ZN(K)?(5pcore|9LAMMPS_NS)' || true)
+kokkos=$(echo "$funcs" | grep -v -E '^_ZN(K)?(5pcore|9LAMMPS_NS)' | grep -E 'pcore|LAMMPS_NS' || true)
+[[ -z "$kokkos" ]] || { echo "check_cuda_compile: note: Kokkos functions over plugin functors outlined:"; echo "$kokkos" | sed 's/^/  /' | cut -c1-160; }
+if [[ -n "$outlined" ]]; then
+  echo "check_cuda_compile: FAIL: device functions of the plugin outlined by nvcc (force them inline: PCORE_ENTRY_FN,"
+  echo "  KOKKOS_FORCEINLINE_FUNCTION); a real call in a kernel costs local memory traffic and lost constants:"
+  echo "$outlined" | sed 's/^/  /' | head -20
+  exit 1
+fi
+echo "check_cuda_compile: OK (no plugin device function outlined)"

@@ -21,14 +21,15 @@ r=0.0043301270189221933 old=.carry/ab-18ab2a5
 KK=${S15_KK:-$KK} NX=${NX:-50} NZ=${NZ:-40} SETTLE=${SETTLE:-20000} MEASURE=${MEASURE:-1000}
 # this tree: prebuilt deps, plugin, the clip-path test on CUDA (+ its CPU reference fixture)
 if [[ ! -f build/polyhedron/plugin/polyhedronplugin.so ]]; then
-  CTEST_REGEX="kokkos_pair_bed_kk_clip$" OUT="$L/build" timeout "$(left 380)" bash scripts/gpu_build_and_test.sh \
+  CTEST_REGEX="${S15_CTEST:-kokkos_pair_bed_kk_clip$}" OUT="$L/build" timeout "$(left 380)" bash scripts/gpu_build_and_test.sh \
     > "$L/build-and-test.txt" 2>&1
   echo "build-and-test rc=$? at ${SECONDS}s"; cat "$L/build/times.txt" 2>/dev/null
   grep -E "Test +#|tests passed" "$L/build/ctest-kokkos.txt" 2>/dev/null
 fi
 # the three old trees' plugins, side by side
 pids=()
-for c in 18ab2a5 2ae0433 1ee4398; do
+OLDS=${OLDS:-18ab2a5 2ae0433 1ee4398}   # session 16: OLDS=18ab2a5 SETTLE_ENV=X=0 (the outlining fix)
+for c in $OLDS; do
   [[ -f build/ab-$c/plugin/polyhedronplugin.so ]] && continue
   AB_SRC=.carry/ab-$c AB_BUILD=build/ab-$c OUT="$L/ab-$c" timeout "$(left 280)" bash scripts/gpu_ab.sh build &
   pids+=($!)
@@ -40,11 +41,12 @@ lmp_with() {  # lmp_with BUILD LOG ARGS...: this repository's LAMMPS with that b
   POLYHEDRON_BUILD_DIR=$b timeout "$(left 15)" bin/lmp -log none $KK "$@" > "$log" 2>&1
 }
 # 1. the old trees on a layout-2 bed settled by 18ab2a5 (its own decks: the old pair_style syntax)
-lmp_with build/ab-18ab2a5 "$L/settle-old.txt" -in $old/bench/bed_cpu/in.settle_polyhedra -var shape cube \
-  -var radius $r -var nx $NX -var nz $NZ -var settle $SETTLE -var out /tmp/old.restart
-rate "settle 18ab2a5" "$L/settle-old.txt"
-for rep in 1 2; do
-  for c in 18ab2a5 2ae0433 1ee4398; do
+# (a warm machine keeps /tmp: a second call goes on from the settled beds)
+[[ -f /tmp/old.restart ]] || { lmp_with build/ab-18ab2a5 "$L/settle-old.txt" -in $old/bench/bed_cpu/in.settle_polyhedra \
+  -var shape cube -var radius $r -var nx $NX -var nz $NZ -var settle $SETTLE -var out /tmp/old.restart
+  rate "settle 18ab2a5" "$L/settle-old.txt"; }
+for rep in $([[ ${SKIP_OLD:-0} == 1 ]] || echo 1 2); do   # SKIP_OLD=1: a follow-up call, part 2 only
+  for c in $OLDS; do
     [[ -f /tmp/old.restart && $(left 200) -gt 0 ]] || break 2
     lmp_with build/ab-$c "$L/old-$c-$rep.txt" -in $old/bench/bed_cpu/in.measure_polyhedra -var in /tmp/old.restart \
       -var radius $r -var measure $MEASURE
@@ -53,9 +55,10 @@ for rep in 1 2; do
   done
 done
 # 2. this tree's variants on its own bed (settled with the clip path: the same bits as the default)
-POLYHEDRON_KK_PATH=clip lmp_with build/polyhedron "$L/settle-new.txt" -in bench/bed_cpu/in.settle_polyhedra \
-  -var shape cube -var radius $r -var nx $NX -var nz $NZ -var settle $SETTLE -var out /tmp/new.restart
-rate "settle new (clip)" "$L/settle-new.txt"
+[[ -f /tmp/new.restart || $(left 150) -le 0 ]] || { (export ${SETTLE_ENV:-POLYHEDRON_KK_PATH=clip}; lmp_with build/polyhedron \
+  "$L/settle-new.txt" -in bench/bed_cpu/in.settle_polyhedra -var shape cube -var radius $r -var nx $NX -var nz $NZ \
+  -var settle $SETTLE -var out /tmp/new.restart.part) && mv /tmp/new.restart.part /tmp/new.restart
+  rate "settle new (${SETTLE_ENV:-POLYHEDRON_KK_PATH=clip})" "$L/settle-new.txt"; }
 for rep in 1 2; do
   for v in X=0 POLYHEDRON_KK_PATH=clip POLYHEDRON_KK_SPLIT=2 "POLYHEDRON_KK_WARM=1 POLYHEDRON_KK_SPLIT=2"; do
     [[ -f /tmp/new.restart && $(left 20) -gt 0 ]] || break 2

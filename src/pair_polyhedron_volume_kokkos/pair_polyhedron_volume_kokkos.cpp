@@ -84,7 +84,7 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::candidates(c
 
 template <class DeviceType>
 template <int MAXPC>
-KOKKOS_INLINE_FUNCTION int PairPolyhedronVolumeKernel<DeviceType>::screen(const int c) const
+KOKKOS_FORCEINLINE_FUNCTION int PairPolyhedronVolumeKernel<DeviceType>::screen(const int c) const
 {
   if (P * P > MAXPC) return 1;
   const PairSlot ps = slot_of(c);
@@ -110,7 +110,7 @@ KOKKOS_INLINE_FUNCTION int PairPolyhedronVolumeKernel<DeviceType>::screen(const 
 
 template <class DeviceType>
 template <int MAXPC, bool kWarm, int kPath>
-KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const int c, EV_FLOAT &ev) const
+KOKKOS_FORCEINLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const int c, EV_FLOAT &ev) const
 {
   static_assert(!kWarm || MAXPC == 1, "warm caches are kept for convex shapes only");
   const PairSlot ps = slot_of(c);
@@ -141,7 +141,7 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::pair(const i
 
 template <class DeviceType>
 template <bool kWarm>
-KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::geometry_pass(const int c) const
+KOKKOS_FORCEINLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::geometry_pass(const int c) const
 {
   const PairSlot ps = slot_of(c);
   pcore::PieceContact pc[1];
@@ -173,7 +173,7 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::geometry_pas
 
 // split kernel 3b: apply() on the contact of geometry_pass() (deferred pairs: only their "no contact" row)
 template <class DeviceType>
-KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::law_pass(const int c, EV_FLOAT &ev) const
+KOKKOS_FORCEINLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::law_pass(const int c, EV_FLOAT &ev) const
 {
   if (record) rec(rec_base + c, 2) = 0.0;
   if (defer(c)) return;
@@ -194,7 +194,7 @@ KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::law_pass(con
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
-KOKKOS_INLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::apply(const int c, const PairSlot &ps,
+KOKKOS_FORCEINLINE_FUNCTION void PairPolyhedronVolumeKernel<DeviceType>::apply(const int c, const PairSlot &ps,
                                                                         const pcore::Pose &pa, const pcore::Pose &pb,
                                                                         const pcore::PieceContact *pc, const int npc,
                                                                         EV_FLOAT &ev) const

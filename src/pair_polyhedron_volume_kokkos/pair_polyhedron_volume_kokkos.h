@@ -100,7 +100,7 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   // screen of candidate c (pcore::pieces_separated_cached): a pair that its separation caches or the
   // kernel's cheap tests show apart is finished here (as the pair kernel would); returns 1 for the
   // others, which compact() then gathers into clip[] for the pair kernel
-  template <int MAXPC> KOKKOS_INLINE_FUNCTION int screen(const int c) const;
+  template <int MAXPC> KOKKOS_FORCEINLINE_FUNCTION int screen(const int c) const;
   // scan step over the candidates: those with flag(c) set gathered into to[] in candidate order
   // (flag/to = keep/clip after the screen, defer/deferred after the split's geometry pass)
   KOKKOS_INLINE_FUNCTION void compact(const Kokkos::View<int *, DeviceType> &flag,
@@ -121,16 +121,16 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   // kPath: the core's path for touching pairs (edge kernel first, or the clipper alone: TagConvexClip,
   // POLYHEDRON_KK_PATH=clip, an A/B switch for the GPU; the same results either way)
   template <int MAXPC, bool kWarm = false, int kPath = pcore::detail::kPathEdgeFirst>
-  KOKKOS_INLINE_FUNCTION void pair(const int c, EV_FLOAT &ev) const;
+  KOKKOS_FORCEINLINE_FUNCTION void pair(const int c, EV_FLOAT &ev) const;
   // the split convex path: geometry_pass() (the core's edge kernel alone: a kernel without the clipper,
   // the law or the atomics, so far fewer registers) writes the contact to geom; law_pass() applies the
   // law to it; a pair geometry_pass() cannot take (not in general position) is marked in defer and runs
   // through pair<1> afterwards. Same results as pair<1> on every pair.
-  template <bool kWarm> KOKKOS_INLINE_FUNCTION void geometry_pass(const int c) const;
-  KOKKOS_INLINE_FUNCTION void law_pass(const int c, EV_FLOAT &ev) const;
+  template <bool kWarm> KOKKOS_FORCEINLINE_FUNCTION void geometry_pass(const int c) const;
+  KOKKOS_FORCEINLINE_FUNCTION void law_pass(const int c, EV_FLOAT &ev) const;
   struct PairSlot;
-  KOKKOS_INLINE_FUNCTION void apply(const int c, const PairSlot &ps, const pcore::Pose &pa, const pcore::Pose &pb,
-                                    const pcore::PieceContact *pc, const int npc, EV_FLOAT &ev) const;
+  KOKKOS_FORCEINLINE_FUNCTION void apply(const int c, const PairSlot &ps, const pcore::Pose &pa, const pcore::Pose &pb,
+                                         const pcore::PieceContact *pc, const int npc, EV_FLOAT &ev) const;
   struct TagConvex {};
   struct TagPieces {};
   struct TagConvexGeom {};
@@ -138,19 +138,19 @@ template <class DeviceType> struct PairPolyhedronVolumeKernel {
   struct TagConvexWarm {};
   struct TagConvexGeomWarm {};
   struct TagConvexClip {};
-  KOKKOS_INLINE_FUNCTION void operator()(TagConvex, const int c, EV_FLOAT &ev) const { pair<1>(c, ev); }
-  KOKKOS_INLINE_FUNCTION void operator()(TagConvexWarm, const int c, EV_FLOAT &ev) const { pair<1, true>(c, ev); }
-  KOKKOS_INLINE_FUNCTION void operator()(TagConvexClip, const int c, EV_FLOAT &ev) const
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(TagConvex, const int c, EV_FLOAT &ev) const { pair<1>(c, ev); }
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(TagConvexWarm, const int c, EV_FLOAT &ev) const { pair<1, true>(c, ev); }
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(TagConvexClip, const int c, EV_FLOAT &ev) const
   {
     pair<1, false, pcore::detail::kPathClipOnly>(c, ev);
   }
-  KOKKOS_INLINE_FUNCTION void operator()(TagPieces, const int c, EV_FLOAT &ev) const
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(TagPieces, const int c, EV_FLOAT &ev) const
   {
     pair<pcore::kMaxPieces * pcore::kMaxPieces>(c, ev);
   }
-  KOKKOS_INLINE_FUNCTION void operator()(TagConvexGeom, const int c) const { geometry_pass<false>(c); }
-  KOKKOS_INLINE_FUNCTION void operator()(TagConvexGeomWarm, const int c) const { geometry_pass<true>(c); }
-  KOKKOS_INLINE_FUNCTION void operator()(TagConvexLaw, const int c, EV_FLOAT &ev) const { law_pass(c, ev); }
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(TagConvexGeom, const int c) const { geometry_pass<false>(c); }
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(TagConvexGeomWarm, const int c) const { geometry_pass<true>(c); }
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(TagConvexLaw, const int c, EV_FLOAT &ev) const { law_pass(c, ev); }
 
   // candidate c: list atom i, its neighbour slot jj and atom j; bodies a (lower tag) and b; the
   // history slot's start (base) and its separation caches' (cbase: after the law part, A, B orientation)

@@ -84,9 +84,9 @@ PCORE_FN int overlap_pieces_sphere(const Shape& A, const Pose& pa, const Shape& 
 // overlap_pieces_cached's piece loop for polyhedral shapes, in A's frame (r, x, q: shape_pair_frame's;
 // ra: A's rotation matrix, for the results in world axes).
 template <int kPath, bool kWarm>
-PCORE_FN int overlap_pieces_frame(const Shape& A, const Shape& B, const Mat3& r, const Vec3& x, const Quat& q,
-                                  const Mat3& ra, PieceContact* out, int max_out, SeparationCache* cache,
-                                  int stride, WarmCache* warm) {
+PCORE_ENTRY_FN int overlap_pieces_frame(const Shape& A, const Shape& B, const Mat3& r, const Vec3& x, const Quat& q,
+                                        const Mat3& ra, PieceContact* out, int max_out, SeparationCache* cache,
+                                        int stride, WarmCache* warm) {
   int n = 0;
   for (int k = 0; k < A.npieces; ++k)
     for (int l = 0; l < B.npieces; ++l) {
@@ -124,7 +124,7 @@ PCORE_FN int overlap_pieces_frame(const Shape& A, const Shape& B, const Mat3& r,
 // must have returned true, with ra), for a caller that has it already (one call site of the piece loop
 // each: on a GPU two inlined copies of the kernel in one function would double its stack).
 template <int kPath = detail::kPathEdgeFirst, bool kWarm = false>
-PCORE_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out,
+PCORE_ENTRY_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, PieceContact* out,
                                    int max_out, SeparationCache* cache, int stride, WarmCache* warm = nullptr) {
   if (!supported_pair(A.kind, B.kind) || max_out <= 0) return 0;
   if (A.kind == SHAPE_SPHERE) return detail::overlap_pieces_sphere(A, pa, B, pb, out);
@@ -136,7 +136,7 @@ PCORE_FN int overlap_pieces_cached(const Shape& A, const Pose& pa, const Shape& 
                                                     warm);
 }
 template <int kPath = detail::kPathEdgeFirst, bool kWarm = false>
-PCORE_FN int overlap_pieces_cached_frame(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb,
+PCORE_ENTRY_FN int overlap_pieces_cached_frame(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb,
                                          const ShapePairFrame& fr, const Mat3& ra, PieceContact* out, int max_out,
                                          SeparationCache* cache, int stride, WarmCache* warm = nullptr) {
   if (!supported_pair(A.kind, B.kind) || max_out <= 0) return 0;

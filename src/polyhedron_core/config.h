@@ -16,6 +16,18 @@
 #define PCORE_KERNEL_INLINE
 #endif
 
+// CUDA: the geometry entry points the pair kernels call are forced inline. nvcc outlined
+// overlap_pieces_cached<kPathEdgeFirst, false> once it had two callers (the convex and the compound
+// kernel): a real call, with max_out, stride and the path's branches no longer constant, its arguments
+// and the caller's live values through local memory. The fused convex kernel ran 3.3x slower for it on
+// an H200 (docs/dev/kokkos.md). scripts/check_cuda_compile.sh fails when a pcore function or a kernel
+// member is outlined again.
+#if defined(__CUDACC__) && defined(KOKKOS_FORCEINLINE_FUNCTION)
+#define PCORE_ENTRY_FN KOKKOS_FORCEINLINE_FUNCTION
+#else
+#define PCORE_ENTRY_FN PCORE_FN
+#endif
+
 namespace pcore {
 constexpr int kMaxVerts = 32;   // vertices of one convex piece
 constexpr int kMaxFaces = 32;   // faces of one convex piece (<= 32: face sets are 32-bit masks)
