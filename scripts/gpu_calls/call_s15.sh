@@ -19,6 +19,17 @@ r=0.0043301270189221933 old=.carry/ab-18ab2a5
 # (a CPU smoke test of this script: S15_KK="-k on t 1 -sf kk -pk kokkos neigh half newton off" NX=8 NZ=4
 #  SETTLE=200 MEASURE=50, with the three build/ab-* plugins built beforehand)
 KK=${S15_KK:-$KK} NX=${NX:-50} NZ=${NZ:-40} SETTLE=${SETTLE:-20000} MEASURE=${MEASURE:-1000}
+# the old trees' plugins, side by side, each as soon as the dependencies are unpacked (they build
+# while this tree's plugin builds and its tests run)
+pids=()
+OLDS=${OLDS:-18ab2a5 2ae0433 1ee4398}   # session 16: OLDS=18ab2a5 SETTLE_ENV=X=0 (the outlining fix)
+for c in $OLDS; do
+  [[ -f build/ab-$c/plugin/polyhedronplugin.so ]] && continue
+  ( until [[ -f build/polyhedron/plugin/polyhedronplugin.so || -f $L/build-done ]] ||
+          grep -qs "prebuilt CUDA dependencies" "$L/build/bootstrap.txt"; do sleep 2; done
+    AB_SRC=.carry/ab-$c AB_BUILD=build/ab-$c OUT="$L/ab-$c" timeout "$(left 280)" bash scripts/gpu_ab.sh build ) &
+  pids+=($!)
+done
 # this tree: prebuilt deps, plugin, the clip-path test on CUDA (+ its CPU reference fixture)
 if [[ ! -f build/polyhedron/plugin/polyhedronplugin.so ]]; then
   CTEST_REGEX="${S15_CTEST:-kokkos_pair_bed_kk_clip$}" OUT="$L/build" timeout "$(left 380)" bash scripts/gpu_build_and_test.sh \
@@ -26,14 +37,7 @@ if [[ ! -f build/polyhedron/plugin/polyhedronplugin.so ]]; then
   echo "build-and-test rc=$? at ${SECONDS}s"; cat "$L/build/times.txt" 2>/dev/null
   grep -E "Test +#|tests passed" "$L/build/ctest-kokkos.txt" 2>/dev/null
 fi
-# the three old trees' plugins, side by side
-pids=()
-OLDS=${OLDS:-18ab2a5 2ae0433 1ee4398}   # session 16: OLDS=18ab2a5 SETTLE_ENV=X=0 (the outlining fix)
-for c in $OLDS; do
-  [[ -f build/ab-$c/plugin/polyhedronplugin.so ]] && continue
-  AB_SRC=.carry/ab-$c AB_BUILD=build/ab-$c OUT="$L/ab-$c" timeout "$(left 280)" bash scripts/gpu_ab.sh build &
-  pids+=($!)
-done
+touch "$L/build-done"
 [[ ${#pids[@]} -gt 0 ]] && wait "${pids[@]}"   # (a bare wait would also wait for common.sh's tee)
 echo "old plugins built at ${SECONDS}s"
 lmp_with() {  # lmp_with BUILD LOG ARGS...: this repository's LAMMPS with that build's plugin
