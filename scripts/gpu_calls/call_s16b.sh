@@ -17,4 +17,7 @@ for s in sphenome hexp; do
 done
 tile sphenome 0.0052705269063011307 build/gpu-restarts/sphenome-50-40.restart
 tile hexp 0.008336861699178303 build/gpu-restarts/hexp-50-40.restart
+# what is left: the narrow-phase throughput (its build alone is ~1-2 min)
+[[ $(left 150) -gt 0 ]] && OUT="$L" timeout "$(left 10)" bash bench/narrow_phase_kk/run_gpu_narrow_phase.sh > "$L/narrow-phase-kk.txt" 2>&1
+grep -E "^\|" "$L/narrow_phase_kk/narrow_phase_kk.md" 2>/dev/null | head -30
 echo "s16b done at ${SECONDS}s"
