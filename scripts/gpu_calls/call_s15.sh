@@ -63,8 +63,10 @@ done
   "$L/settle-new.txt" -in bench/bed_cpu/in.settle_polyhedra -var shape cube -var radius $r -var nx $NX -var nz $NZ \
   -var settle $SETTLE -var out /tmp/new.restart.part) && mv /tmp/new.restart.part /tmp/new.restart
   rate "settle new (${SETTLE_ENV:-POLYHEDRON_KK_PATH=clip})" "$L/settle-new.txt"; }
+VARIANTS=(X=0 POLYHEDRON_KK_PATH=clip POLYHEDRON_KK_SPLIT=2 "POLYHEDRON_KK_WARM=1 POLYHEDRON_KK_SPLIT=2")
+[[ -n ${S15_VARIANTS:-} ]] && IFS=, read -r -a VARIANTS <<< "$S15_VARIANTS"   # e.g. S15_VARIANTS="X=0,POLYHEDRON_KK_PATH=clip"
 for rep in 1 2; do
-  for v in X=0 POLYHEDRON_KK_PATH=clip POLYHEDRON_KK_SPLIT=2 "POLYHEDRON_KK_WARM=1 POLYHEDRON_KK_SPLIT=2"; do
+  for v in "${VARIANTS[@]}"; do
     [[ -f /tmp/new.restart && $(left 20) -gt 0 ]] || break 2
     n=$(echo "$v" | tr ' =' '__')
     env $v POLYHEDRON_BUILD_DIR=build/polyhedron timeout "$(left 10)" bin/lmp -log none $KK \
@@ -73,4 +75,6 @@ for rep in 1 2; do
     [[ $rep == 1 ]] && grep -E "^(Pair|Modify) |^BED_STATE|^WARM_SHARE" "$L/new-$n-$rep.txt" | sed "s/^/  $v: /"
   done
 done
+# S15_SPHERES=1: the 1e5 spheres baseline (gran/hooke/history/kk) on the same card, with the time left
+[[ ${S15_SPHERES:-0} == 1 && $(left 60) -gt 0 ]] && OUT="$L/bed-spheres" timeout "$(left 10)" bash bench/bed_gpu/run_gpu_bench.sh spheres $NX $NZ $SETTLE $MEASURE
 echo "s15 done at ${SECONDS}s"
