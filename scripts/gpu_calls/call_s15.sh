@@ -38,26 +38,11 @@ if [[ ! -f build/polyhedron/plugin/polyhedronplugin.so ]]; then
   grep -E "Test +#|tests passed" "$L/build/ctest-kokkos.txt" 2>/dev/null
 fi
 touch "$L/build-done"
-[[ ${#pids[@]} -gt 0 ]] && wait "${pids[@]}"   # (a bare wait would also wait for common.sh's tee)
-echo "old plugins built at ${SECONDS}s"
 lmp_with() {  # lmp_with BUILD LOG ARGS...: this repository's LAMMPS with that build's plugin
   local b=$1 log=$2; shift 2
   POLYHEDRON_BUILD_DIR=$b timeout "$(left 15)" bin/lmp -log none $KK "$@" > "$log" 2>&1
 }
-# 1. the old trees on a layout-2 bed settled by 18ab2a5 (its own decks: the old pair_style syntax)
-# (a warm machine keeps /tmp: a second call goes on from the settled beds)
-[[ -f /tmp/old.restart ]] || { lmp_with build/ab-18ab2a5 "$L/settle-old.txt" -in $old/bench/bed_cpu/in.settle_polyhedra \
-  -var shape cube -var radius $r -var nx $NX -var nz $NZ -var settle $SETTLE -var out /tmp/old.restart
-  rate "settle 18ab2a5" "$L/settle-old.txt"; }
-for rep in $([[ ${SKIP_OLD:-0} == 1 ]] || echo 1 2); do   # SKIP_OLD=1: a follow-up call, part 2 only
-  for c in $OLDS; do
-    [[ -f /tmp/old.restart && $(left 200) -gt 0 ]] || break 2
-    lmp_with build/ab-$c "$L/old-$c-$rep.txt" -in $old/bench/bed_cpu/in.measure_polyhedra -var in /tmp/old.restart \
-      -var radius $r -var measure $MEASURE
-    rate "measure cube $c" "$L/old-$c-$rep.txt"
-    [[ $rep == 1 ]] && grep -E "^(Pair|Modify) |^BED_STATE" "$L/old-$c-$rep.txt" | sed "s/^/  $c: /"
-  done
-done
+# (this tree first: its figures matter most if the deadline cuts the call; the old plugins build meanwhile)
 # 2. this tree's variants on its own bed (settled with the clip path: the same bits as the default)
 [[ -f /tmp/new.restart || $(left 150) -le 0 ]] || { (export ${SETTLE_ENV:-POLYHEDRON_KK_PATH=clip}; lmp_with build/polyhedron \
   "$L/settle-new.txt" -in bench/bed_cpu/in.settle_polyhedra -var shape cube -var radius $r -var nx $NX -var nz $NZ \
@@ -73,6 +58,22 @@ for rep in 1 2; do
       -in bench/bed_cpu/in.measure_polyhedra -var in /tmp/new.restart -var radius $r -var measure $MEASURE > "$L/new-$n-$rep.txt" 2>&1
     rate "measure cube new $v" "$L/new-$n-$rep.txt"
     [[ $rep == 1 ]] && grep -E "^(Pair|Modify) |^BED_STATE|^WARM_SHARE" "$L/new-$n-$rep.txt" | sed "s/^/  $v: /"
+  done
+done
+[[ ${#pids[@]} -gt 0 ]] && wait "${pids[@]}"   # (a bare wait would also wait for common.sh's tee)
+echo "old plugins built at ${SECONDS}s"
+# 1. the old trees on a layout-2 bed settled by 18ab2a5 (its own decks: the old pair_style syntax)
+# (a warm machine keeps /tmp: a second call goes on from the settled beds)
+[[ -f /tmp/old.restart || $(left 100) -le 0 ]] || { lmp_with build/ab-18ab2a5 "$L/settle-old.txt" -in $old/bench/bed_cpu/in.settle_polyhedra \
+  -var shape cube -var radius $r -var nx $NX -var nz $NZ -var settle $SETTLE -var out /tmp/old.restart
+  rate "settle 18ab2a5" "$L/settle-old.txt"; }
+for rep in $([[ ${SKIP_OLD:-0} == 1 ]] || echo 1 2); do   # SKIP_OLD=1: a follow-up call, part 2 only
+  for c in $OLDS; do
+    [[ -f /tmp/old.restart && $(left 40) -gt 0 ]] || break 2
+    lmp_with build/ab-$c "$L/old-$c-$rep.txt" -in $old/bench/bed_cpu/in.measure_polyhedra -var in /tmp/old.restart \
+      -var radius $r -var measure $MEASURE
+    rate "measure cube $c" "$L/old-$c-$rep.txt"
+    [[ $rep == 1 ]] && grep -E "^(Pair|Modify) |^BED_STATE" "$L/old-$c-$rep.txt" | sed "s/^/  $c: /"
   done
 done
 # S15_SPHERES=1: the 1e5 spheres baseline (gran/hooke/history/kk) on the same card, with the time left
