@@ -22,7 +22,7 @@ KK=${S15_KK:-$KK} NX=${NX:-50} NZ=${NZ:-40} SETTLE=${SETTLE:-20000} MEASURE=${ME
 # the old trees' plugins, side by side, each as soon as the dependencies are unpacked (they build
 # while this tree's plugin builds and its tests run)
 pids=()
-OLDS=${OLDS:-18ab2a5 2ae0433 1ee4398}   # session 16: OLDS=18ab2a5 SETTLE_ENV=X=0 (the outlining fix)
+OLDS=${OLDS-18ab2a5 2ae0433 1ee4398}   # session 16: OLDS=18ab2a5 SETTLE_ENV=X=0 (the outlining fix)
 for c in $OLDS; do
   [[ -f build/ab-$c/plugin/polyhedronplugin.so ]] && continue
   ( until [[ -f build/polyhedron/plugin/polyhedronplugin.so || -f $L/build-done ]] ||
@@ -44,7 +44,7 @@ lmp_with() {  # lmp_with BUILD LOG ARGS...: this repository's LAMMPS with that b
 }
 # (this tree first: its figures matter most if the deadline cuts the call; the old plugins build meanwhile)
 # 2. this tree's variants on its own bed (settled with the clip path: the same bits as the default)
-[[ -f /tmp/new.restart || $(left 150) -le 0 ]] || { (export ${SETTLE_ENV:-POLYHEDRON_KK_PATH=clip}; lmp_with build/polyhedron \
+[[ -f /tmp/new.restart || $(left ${S15_SETTLE_MIN:-150}) -le 0 ]] || { (export ${SETTLE_ENV:-POLYHEDRON_KK_PATH=clip}; lmp_with build/polyhedron \
   "$L/settle-new.txt" -in bench/bed_cpu/in.settle_polyhedra -var shape cube -var radius $r -var nx $NX -var nz $NZ \
   -var settle $SETTLE -var out /tmp/new.restart.part) && mv /tmp/new.restart.part /tmp/new.restart
   rate "settle new (${SETTLE_ENV:-POLYHEDRON_KK_PATH=clip})" "$L/settle-new.txt"; }
@@ -64,7 +64,7 @@ done
 echo "old plugins built at ${SECONDS}s"
 # 1. the old trees on a layout-2 bed settled by 18ab2a5 (its own decks: the old pair_style syntax)
 # (a warm machine keeps /tmp: a second call goes on from the settled beds)
-[[ -f /tmp/old.restart || $(left 100) -le 0 ]] || { lmp_with build/ab-18ab2a5 "$L/settle-old.txt" -in $old/bench/bed_cpu/in.settle_polyhedra \
+[[ -f /tmp/old.restart || -z ${OLDS// } || $(left 100) -le 0 ]] || { lmp_with build/ab-18ab2a5 "$L/settle-old.txt" -in $old/bench/bed_cpu/in.settle_polyhedra \
   -var shape cube -var radius $r -var nx $NX -var nz $NZ -var settle $SETTLE -var out /tmp/old.restart
   rate "settle 18ab2a5" "$L/settle-old.txt"; }
 for rep in $([[ ${SKIP_OLD:-0} == 1 ]] || echo 1 2); do   # SKIP_OLD=1: a follow-up call, part 2 only
