@@ -85,7 +85,9 @@ printf '%s\n' "${SOURCES[@]}" | xargs -P "$JOBS" -I{} bash -c '
   src="{}"; log="$WORK/$(basename "$src").log"; s0=$(date +%s)
   if "$WRAP" "$@" -c "$src" -o "$WORK/$(basename "$src").o" > "$log" 2>&1; then
     echo "  ok   $(( $(date +%s) - s0 )) s  ${src#$REPO/}  ($(grep -c -i "warning" "$log" || true) warning lines)"
-  else echo "  FAIL ${src#$REPO/}"; touch "$WORK/failed"; fi' _ "${FLAGS[@]}" "${INC[@]}"
+  else echo "  FAIL ${src#$REPO/}"; touch "$WORK/failed"; fi
+  # of nvcc'"'"'s intermediates (~190 MB for the pair file) only the PTX is read
+  find "$WORK/keep" -maxdepth 1 -name "$(basename "$src" .cpp).*" ! -name "*.ptx" -delete' _ "${FLAGS[@]}" "${INC[@]}"
 t2=$(date +%s)
 echo "check_cuda_compile: Kokkos configure $((t1 - t0)) s (0 = cached), compile $((t2 - t1)) s"
 if [[ -f "$WORK/failed" ]]; then
