@@ -24,6 +24,5 @@ h=build/gpu-restarts/hexp-50-40.restart
 [[ -f $s.tile.data ]] || tile sphenome 0.0052705269063011307 $s   # (call 2 may have done it)
 tile hexp 0.008336861699178303 $h
 [[ -f $h && $(left 100) -gt 0 ]] && ab hexp 0.008336861699178303 $h
-[[ $(left 130) -gt 0 ]] && OUT="$L" timeout "$(left 10)" bash bench/narrow_phase_kk/run_gpu_narrow_phase.sh > "$L/narrow-phase-kk.txt" 2>&1
-grep -E "^\|" "$L/narrow_phase_kk/narrow_phase_kk.md" 2>/dev/null | head -30
+narrow 130
 echo "done at ${SECONDS}s"

@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
-# Session 16, third call (warm machine, after call_s15.sh built this tree): the narrow-phase throughput
-# (bench/narrow_phase_kk) on the kernel without the outlined call, then the three long CUDA tests that
-# the deadline cut in sessions 11 and 15 (kokkos_pair_warm_same, kokkos_wall_box, kokkos_pair_column).
+# Session 16, third call (warm machine, after call_s15.sh built this tree): the three long CUDA tests that
+# the deadline cut in sessions 11 and 15 (kokkos_pair_warm_same, kokkos_wall_box, kokkos_pair_column;
+# S16C_TESTS: another ctest regex), then the narrow-phase throughput (bench/narrow_phase_kk) with the
+# time left.
 cd "$(dirname "$0")/../.." || exit 1
 CALL=s16c
 DEADLINE=${DEADLINE:-560}
 source scripts/gpu_calls/common.sh
 nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
-[[ -f build/polyhedron/plugin/polyhedronplugin.so ]] || { echo "no plugin: run call_s15.sh first"; exit 1; }
+need_plugin
 (cd build/polyhedron && timeout "$(left 170)" ctest -j 12 -R "${S16C_TESTS:-kokkos_pair_warm_same|kokkos_wall_box|kokkos_pair_column}" \
   -LE "regression|python" --timeout 380 --output-on-failure) > "$L/ctest-long.txt" 2>&1
 grep -E "Test +#|tests passed|tests failed" "$L/ctest-long.txt"
-[[ $(left 60) -gt 0 ]] && OUT="$L" timeout "$(left 10)" bash bench/narrow_phase_kk/run_gpu_narrow_phase.sh > "$L/narrow-phase-kk.txt" 2>&1
-grep -E "^\|" "$L/narrow_phase_kk/narrow_phase_kk.md" 2>/dev/null | head -30
+narrow 60
 echo "s16c done at ${SECONDS}s"

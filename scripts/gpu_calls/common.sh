@@ -1,4 +1,4 @@
-# Sourced by call2.sh and call3.sh: CALL (a name), DEADLINE (s) -> logs in /tmp/CALL, copied to $OUT as
+# Sourced by the call scripts: CALL (a name), DEADLINE (s) -> logs in /tmp/CALL, copied to $OUT as
 # session.txt + gpu-logs-CALL.tgz at exit (also on a timeout); left, rate and KK for the runs.
 DEADLINE=${DEADLINE:-575}
 FINAL="${OUT:-build/gpu-logs}"; L=/tmp/$CALL; mkdir -p "$L" "$FINAL"
@@ -18,4 +18,16 @@ tile() {  # tile SHAPE RADIUS RESTART
     -var shape $1 -var tile 3 -var measure 300 > "$L/tile3-$1.txt" 2>&1
   rate "tile3 $1" "$L/tile3-$1.txt"
   grep -E "^(Pair|Neigh|Comm|Modify|Other) |^BED_STATE|^WARM_SHARE|ERROR" "$L/tile3-$1.txt" | sed "s/^/  tile3 $1: /"
+}
+
+# narrow [MIN_LEFT]: the narrow-phase throughput (bench/narrow_phase_kk; its build alone is ~1-2 min)
+# when at least MIN_LEFT s (default 130) are left, and its table
+narrow() {
+  [[ $(left "${1:-130}") -gt 0 ]] || return
+  OUT="$L" timeout "$(left 10)" bash bench/narrow_phase_kk/run_gpu_narrow_phase.sh > "$L/narrow-phase-kk.txt" 2>&1
+  grep -E "^\|" "$L/narrow_phase_kk/narrow_phase_kk.md" 2>/dev/null | head -30
+}
+# need_plugin: stop unless an earlier call on this warm machine built this tree's plugin
+need_plugin() {
+  [[ -f build/polyhedron/plugin/polyhedronplugin.so ]] || { echo "no plugin: run call_s15.sh first"; exit 1; }
 }

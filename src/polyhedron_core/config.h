@@ -16,12 +16,12 @@
 #define PCORE_KERNEL_INLINE
 #endif
 
-// CUDA: the geometry entry points the pair kernels call are forced inline. nvcc outlined
-// overlap_pieces_cached<kPathEdgeFirst, false> once it had two callers (the convex and the compound
-// kernel): a real call, with max_out, stride and the path's branches no longer constant, its arguments
-// and the caller's live values through local memory. The fused convex kernel ran 3.3x slower for it on
-// an H200 (docs/dev/kokkos.md). scripts/check_cuda_compile.sh fails when a pcore function or a kernel
-// member is outlined again.
+// CUDA: the geometry entry points the pair kernels call are forced inline. In sessions 12-15 nvcc
+// outlined overlap_pieces_cached<kPathEdgeFirst, false> (called from the convex and the compound
+// kernels): a real call per pair, its arguments and the caller's live values through local memory,
+// without the caller's constants (max_out, stride). The likely cause of a 3.3x slower fused convex
+// kernel on an H200 (docs/dev/kokkos.md; the fix is not yet measured on a GPU).
+// scripts/check_cuda_compile.sh fails when nvcc outlines a pcore function or a kernel member again.
 #if defined(__CUDACC__) && defined(KOKKOS_FORCEINLINE_FUNCTION)
 #define PCORE_ENTRY_FN KOKKOS_FORCEINLINE_FUNCTION
 #else
