@@ -35,9 +35,10 @@ for c in $OLDS; do
     AB_SRC=.carry/ab-$c AB_BUILD=build/ab-$c OUT="$L/ab-$c" timeout "$(left 280)" bash scripts/gpu_ab.sh build ) &
   pids+=($!)
 done
-# this tree: prebuilt deps, plugin, the S15_CTEST tests on CUDA (+ their CPU reference fixtures)
+# this tree: prebuilt deps, plugin, the S15_CTEST tests on CUDA (+ their CPU reference fixtures), within
+# S15_BUILD_S seconds (default: what leaves 380 s of DEADLINE; the plugin alone takes ~120 s on 16 cores)
 if [[ ! -f build/polyhedron/plugin/polyhedronplugin.so ]]; then
-  CTEST_REGEX="${S15_CTEST:-kokkos_pair_bed_kk$}" OUT="$L/build" timeout "$(left 380)" bash scripts/gpu_build_and_test.sh \
+  CTEST_REGEX="${S15_CTEST:-kokkos_pair_bed_kk$}" OUT="$L/build" timeout "${S15_BUILD_S:-$(left 380)}" bash scripts/gpu_build_and_test.sh \
     > "$L/build-and-test.txt" 2>&1
   echo "build-and-test rc=$? at ${SECONDS}s"; cat "$L/build/times.txt" 2>/dev/null
   grep -E "Test +#|tests passed" "$L/build/ctest-kokkos.txt" 2>/dev/null
