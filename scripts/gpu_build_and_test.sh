@@ -71,6 +71,8 @@ else
 fi
 t1=$(date +%s)
 DEPS="$REPO/build/deps"
+# GPU_DEPS_ONLY=1: stop here (a call that builds only other trees' plugins, scripts/gpu_ab.sh build)
+[[ "${GPU_DEPS_ONLY:-0}" == 1 ]] && { echo "deps (Kokkos+LAMMPS, CUDA): $((t1 - t0)) s" | tee "$LOGS/times.txt"; exit 0; }
 # Stock KOKKOS example first (needs only LAMMPS): LJ melt on the GPU, and the same on the host.
 MELT="$DEPS/src/lammps/examples/melt"
 (cd "$MELT" && LD_LIBRARY_PATH="$DEPS/install/lib" "$DEPS/install/bin/lmp" -k on g 1 -sf kk \

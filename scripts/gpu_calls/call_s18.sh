@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Session 18: the bisect of the 3x GPU regression (fresh machine, ~470 s). Session 18's call_s15.sh
+# showed that forcing the geometry inline (12d34a1) did not help: on an H100 the settled 1e5 cube bed
+# ran at 1.53e7 particle-steps/s (clip path 1.66e7) against 4.71e7 for 18ab2a5. This call builds only
+# the plugins of OLDS (no plugin of this tree), settles one bed with 18ab2a5 and measures every OLDS
+# plugin on it, alternating, 2 rounds. All of OLDS must read history layout 2 (18ab2a5 .. 506b0ac;
+# the warm caches, 65e8327, made it 3) and accept 18ab2a5's decks (unchanged up to 1d2d4c4).
+# Default OLDS: 18ab2a5 (the fast reference), 1ee4398 (edge kernel alone), 2ae0433 (clipper
+# restrictions alone), 82a9b71 (both merged), 1d2d4c4 (kernel pass 4 and the split kernel; the last
+# layout-2 commit measured here).
+# Needs .carry/ab-C for each C (c=...; mkdir -p .carry/ab-$c && git archive $c | tar -x -C .carry/ab-$c).
+cd "$(dirname "$0")/../.." || exit 1
+CALL=s18
+DEADLINE=${DEADLINE:-470}
+source scripts/gpu_calls/common.sh
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader
+r=0.0043301270189221933 old=.carry/ab-18ab2a5
+KK=${S18_KK:-$KK} NX=${NX:-50} NZ=${NZ:-40} SETTLE=${SETTLE:-20000} MEASURE=${MEASURE:-1000}
+OLDS=${OLDS-18ab2a5 1ee4398 2ae0433 82a9b71 1d2d4c4}
+GPU_DEPS_ONLY=1 OUT="$L/deps" timeout "$(left 300)" bash scripts/gpu_build_and_test.sh > "$L/deps.txt" 2>&1
+echo "deps rc=$? at ${SECONDS}s"
+# 18ab2a5 first, alone (it settles the bed), then the others side by side while it settles
+build_old() {
+  [[ -f build/ab-$1/plugin/polyhedronplugin.so ]] && return
+  AB_SRC=.carry/ab-$1 AB_BUILD=build/ab-$1 OUT="$L/ab-$1" timeout "$(left 150)" bash scripts/gpu_ab.sh build
+}
+build_old 18ab2a5
+echo "18ab2a5 built at ${SECONDS}s"
+pids=()
+for c in $OLDS; do [[ $c == 18ab2a5 ]] || { build_old "$c" & pids+=($!); }; done
+lmp_with() {  # lmp_with BUILD LOG ARGS...: this repository's LAMMPS with that build's plugin
+  local b=$1 log=$2; shift 2
+  POLYHEDRON_BUILD_DIR=$b timeout "$(left 15)" bin/lmp -log none $KK "$@" > "$log" 2>&1
+}
+[[ -f /tmp/old.restart ]] || { lmp_with build/ab-18ab2a5 "$L/settle-old.txt" -in $old/bench/bed_cpu/in.settle_polyhedra \
+  -var shape cube -var radius $r -var nx $NX -var nz $NZ -var settle $SETTLE -var out /tmp/old.restart.part &&
+  mv /tmp/old.restart.part /tmp/old.restart
+  rate "settle 18ab2a5" "$L/settle-old.txt"; }
+[[ ${#pids[@]} -gt 0 ]] && wait "${pids[@]}"
+echo "old plugins built at ${SECONDS}s"
+for rep in 1 2; do
+  for c in $OLDS; do
+    [[ -f /tmp/old.restart && -f build/ab-$c/plugin/polyhedronplugin.so && $(left 25) -gt 0 ]] || continue
+    lmp_with build/ab-$c "$L/old-$c-$rep.txt" -in $old/bench/bed_cpu/in.measure_polyhedra -var in /tmp/old.restart \
+      -var radius $r -var measure $MEASURE
+    rate "measure cube $c" "$L/old-$c-$rep.txt"
+    [[ $rep == 1 ]] && grep -E "^(Pair|Modify) |^BED_STATE|^ERROR" "$L/old-$c-$rep.txt" | sed "s/^/  $c: /"
+  done
+done
+echo "s18 done at ${SECONDS}s"
