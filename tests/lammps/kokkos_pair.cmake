@@ -91,10 +91,6 @@ endforeach()
 deck_test(lammps.kokkos_tile_periodic_bed LABELS kokkos ARGS --expect "^TILE_OK " --reject "TILE_BAD"
   --expect "pair polyhedron/volume/kk, perpetual"
   -- ${KK_ARGS1} newton off -in ${DECKS}/tile_periodic_bed.in ${VARS} -var tname tile_periodic_bed_kk)
-deck_test(lammps.kokkos_pair_warm_same LABELS kokkos ARGS --identical STATE --expect "^WARM_SHARE_OK$"
-  --expect "pair polyhedron/volume/kk, perpetual"
-  -- ${KK_ARGS1} newton off -in ${DECKS}/pair_warm.in ${VARS})
-set_tests_properties(lammps.kokkos_pair_warm_same PROPERTIES ENVIRONMENT "${LMP_ENV};POLYHEDRON_KK_WARM=1")
 
 # newton_pair on: agrees without friction (no history); with friction the /kk style refuses it
 deck_test(lammps.kokkos_pair_newton_on_cpu LABELS kokkos ARGS --expect "^KKPAIR_REF_WRITTEN bed$"
@@ -137,6 +133,22 @@ deck_test(lammps.kokkos_pair_restart LABELS kokkos ARGS ${_restart_same}
   --expect "restoring pair style polyhedron/volume/kk from restart"
   --expect "All restart file peratom fix info was re-assigned" --expect "pair polyhedron/volume/kk, perpetual"
   -- ${KK_ARGS1} newton off -in ${DECKS}/pair_restart.in ${VARS} -var rname pair_restart_kk)
+# warm yes = warm no: from scratch over 41 000 steps (pair_warm.in, bitwise) on the host backends; on
+# CUDA the atomic force sums have no fixed order, which that long run amplifies to ~1e-8 whether or not
+# the caches are used (H100, session 18), so there only the 1000 steps from one restart of the settled
+# bed (pair_warm_restart.in, also run bitwise on the host backends); with two OpenMP threads, whose
+# atomics have no fixed order either, warm yes and no differed there by at most 2e-13
+if(NOT LAMMPS_KOKKOS_CUDA)
+  deck_test(lammps.kokkos_pair_warm_same LABELS kokkos ARGS --identical STATE --expect "^WARM_SHARE_OK$"
+    --expect "pair polyhedron/volume/kk, perpetual"
+    -- ${KK_ARGS1} newton off -in ${DECKS}/pair_warm.in ${VARS})
+  set_tests_properties(lammps.kokkos_pair_warm_same PROPERTIES ENVIRONMENT "${LMP_ENV};POLYHEDRON_KK_WARM=1")
+endif()
+deck_test(lammps.kokkos_pair_warm_restart_same LABELS kokkos ARGS ${_restart_same} --expect "^WARM_SHARE_OK$"
+  --expect "restoring pair style polyhedron/volume/kk from restart"
+  --expect "All restart file peratom fix info was re-assigned" --expect "pair polyhedron/volume/kk, perpetual"
+  -- ${KK_ARGS1} newton off -in ${DECKS}/pair_warm_restart.in ${VARS} -var rname pair_warm_restart_kk)
+set_tests_properties(lammps.kokkos_pair_warm_restart_same PROPERTIES ENVIRONMENT "${LMP_ENV};POLYHEDRON_KK_WARM=1")
 
 # a restart file between the variants, both ways, with the contact history: the CPU styles write it
 # and the /kk styles continue, and the reverse (pair_restart_cross.in; the STATE after 100 steps agrees

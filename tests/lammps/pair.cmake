@@ -30,6 +30,10 @@ deck_test(lammps.tile_periodic_bed ARGS --expect "^TILE_OK " --reject "TILE_BAD"
 # colliding and settled cubes), and the settled bed is served mostly by the caches
 deck_test(lammps.pair_warm_same ARGS --identical STATE --expect "^WARM_SHARE_OK$"
   -- -in ${DECKS}/pair_warm.in ${VARS})
+# the same from one restart of the settled bed (the form the CUDA build checks: kokkos_pair.cmake)
+deck_test(lammps.pair_warm_restart_same ARGS --identical STATE --expect "^WARM_SHARE_OK$"
+  --expect "restoring pair style polyhedron/volume from restart" --expect "All restart file peratom fix info was re-assigned"
+  -- -in ${DECKS}/pair_warm_restart.in ${VARS})
 if(LAMMPS_WITH_MPI)
   deck_test(lammps.tile_periodic_bed_np2 LABELS mpi ARGS --np 2 --expect "^TILE_OK " --reject "TILE_BAD"
     -- -in ${DECKS}/tile_periodic_bed.in ${VARS} -var tname tile_periodic_bed_np2)
