@@ -11,6 +11,8 @@
 //   edges   pcore::overlap_convex_edge_only on piece 0: the edge kernel without the clipper compiled in
 //           (fewer registers and stack); a pair it cannot take (not in general position) is deferred,
 //           V = -1, counted in the 'deferred' column (a second pass would run overlap_convex on those)
+//   clip    pcore::overlap_convex_path<kPathClipOnly> on piece 0: the clipper alone (the kernel before the
+//           edge kernel, 1ee4398; pair polyhedron/volume/kk's POLYHEDRON_KK_PATH=clip); convex pairs
 // Output per pair: V, centroid (3), area vector S (3) = 7 doubles.
 // Pose sets per shape pair (bench/narrow_phase/poses.h, make_bed_poses):
 //   touching  frac_neighbours 0 (seed as bench_narrow_phase: its first pairs are these)
@@ -66,9 +68,10 @@ struct PosePair {
   Pose a, b;
 };
 
-enum KernelKind { KERNEL_PIECES = 0, KERNEL_PIECES1 = 1, KERNEL_CONVEX = 2, KERNEL_EDGES = 3 };
+enum KernelKind { KERNEL_PIECES = 0, KERNEL_PIECES1 = 1, KERNEL_CONVEX = 2, KERNEL_EDGES = 3, KERNEL_CLIP = 4 };
 const char* kernel_name(int k) {
-  return k == KERNEL_PIECES ? "pieces" : k == KERNEL_PIECES1 ? "pieces1" : k == KERNEL_CONVEX ? "convex" : "edges";
+  return k == KERNEL_PIECES ? "pieces" : k == KERNEL_PIECES1 ? "pieces1" : k == KERNEL_CONVEX ? "convex"
+       : k == KERNEL_EDGES ? "edges" : "clip";
 }
 
 template <class MemSpace, int K>
@@ -90,9 +93,11 @@ struct NarrowPhase {
       c = contact_sum(pc, n);
     } else if constexpr (K == KERNEL_CONVEX) {
       c = overlap_convex(A.piece[0], p.a, B.piece[0], p.b);
-    } else {
+    } else if constexpr (K == KERNEL_EDGES) {
       c = overlap_convex_edge_only(A.piece[0], p.a, B.piece[0], p.b);
       if (c.overlap < 0) c.volume = -1.0;  // deferred
+    } else {
+      c = overlap_convex_path<pcore::detail::kPathClipOnly>(A.piece[0], p.a, B.piece[0], p.b);
     }
     out(i, 0) = c.volume;
     out(i, 1) = c.centroid.x;
@@ -355,8 +360,8 @@ int main(int argc, char** argv) {
         }
         Kokkos::View<PosePair*, DevMem> d_poses("d_poses", size_t(U));
         Kokkos::deep_copy(d_poses, h_poses);
-        for (int kern = KERNEL_PIECES; kern <= KERNEL_EDGES; ++kern) {
-          if ((kern == KERNEL_CONVEX || kern == KERNEL_EDGES) && !convex) continue;
+        for (int kern = KERNEL_PIECES; kern <= KERNEL_CLIP; ++kern) {
+          if ((kern == KERNEL_CONVEX || kern == KERNEL_EDGES || kern == KERNEL_CLIP) && !convex) continue;
           if (kern == KERNEL_PIECES1 && !single) continue;
           Row row;
           row.a = ab.first;
@@ -372,8 +377,10 @@ int main(int argc, char** argv) {
             run_kernel<KERNEL_PIECES1>(row, args, d_shapes, h_shapes_own, d_poses, h_poses, L);
           else if (kern == KERNEL_CONVEX)
             run_kernel<KERNEL_CONVEX>(row, args, d_shapes, h_shapes_own, d_poses, h_poses, L);
-          else
+          else if (kern == KERNEL_EDGES)
             run_kernel<KERNEL_EDGES>(row, args, d_shapes, h_shapes_own, d_poses, h_poses, L);
+          else
+            run_kernel<KERNEL_CLIP>(row, args, d_shapes, h_shapes_own, d_poses, h_poses, L);
           std::printf("%-9s x %-9s %-8s %-7s touching %.3f  device %9.4g pairs/s (sd %.2g)  host %7.1f ns/pair "
                       "(sd %.1f)  x%.0f  max rel dV %.1e dS %.1e  mismatches %ld  deferred %ld  (poses %.1f s)\n",
                       row.a.c_str(), row.b.c_str(), row.set.c_str(), row.kernel.c_str(), row.touching,
@@ -421,7 +428,8 @@ int main(int argc, char** argv) {
         << " passes. Kernels: `pieces` = pcore::overlap_pieces + contact_sum (the entry point of pair "
         << "polyhedron/volume/kk, PieceContact[64] on the stack), `pieces1` = the same with PieceContact[1] "
         << "(single-piece pairs), `convex` = pcore::overlap_convex (convex pairs), `edges` = "
-        << "pcore::overlap_convex_edge_only (the edge kernel alone; 'deferred' = poses it leaves to a second pass). "
+        << "pcore::overlap_convex_edge_only (the edge kernel alone; 'deferred' = poses it leaves to a second pass), "
+        << "`clip` = pcore::overlap_convex_path<kPathClipOnly> (the clipper alone). "
         << "Output per pair: V, centroid, area vector (7 doubles to a View). Sets: touching (all generated as "
         << "touching), mix (neighbour fraction " << args.frac << " of non-touching neighbours inside the bounding "
         << "spheres), rejected (all neighbours). 'touching' = measured share with V > 0. Max rel diff: over all "

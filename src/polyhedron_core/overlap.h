@@ -820,14 +820,22 @@ PCORE_FN void frame_of_a_m(const Pose& pa, const Pose& pb, Mat3& ra, Mat3& r, Ve
 }
 }  // namespace detail
 
-PCORE_FN Contact overlap_convex(const Convex& A, const Pose& pa, const Convex& B, const Pose& pb) {
+// overlap_convex through one path of the kernel (detail::OverlapPath): kPathEdgeFirst is overlap_convex;
+// kPathClipOnly the clipper alone (same results: A/B of the two kernels, bench/narrow_phase_kk);
+// kPathEdgeOnly the edge kernel without the clipper compiled in, overlap = -1 for a deferred pair.
+template <int kPath>
+PCORE_FN Contact overlap_convex_path(const Convex& A, const Pose& pa, const Convex& B, const Pose& pb) {
   Mat3 ra, r;
   Vec3 x;
   detail::frame_of_a_m(pa, pb, ra, r, x);
   Contact c;
-  detail::overlap_core<true>(A, B, r, x, c);
-  if (!c.overlap) return c;
+  detail::overlap_core<true, kPath>(A, B, r, x, c);
+  if (c.overlap <= 0) return c;
   return contact_rotate(c, ra);
+}
+
+PCORE_FN Contact overlap_convex(const Convex& A, const Pose& pa, const Convex& B, const Pose& pb) {
+  return overlap_convex_path<detail::kPathEdgeFirst>(A, pa, B, pb);
 }
 
 // overlap_convex without the clipper compiled in (GPU: fewer registers and less stack for the common
@@ -835,13 +843,7 @@ PCORE_FN Contact overlap_convex(const Convex& A, const Pose& pa, const Convex& B
 // edge kernel (a coplanarity candidate, a near-parallel live pair, an inconsistent crossing); such a
 // pair must go through overlap_convex (a second pass over the deferred pairs).
 PCORE_FN Contact overlap_convex_edge_only(const Convex& A, const Pose& pa, const Convex& B, const Pose& pb) {
-  Mat3 ra, r;
-  Vec3 x;
-  detail::frame_of_a_m(pa, pb, ra, r, x);
-  Contact c;
-  detail::overlap_core<true, detail::kPathEdgeOnly>(A, B, r, x, c);
-  if (c.overlap <= 0) return c;
-  return contact_rotate(c, ra);
+  return overlap_convex_path<detail::kPathEdgeOnly>(A, pa, B, pb);
 }
 
 PCORE_FN double overlap_volume_convex(const Convex& A, const Pose& pa, const Convex& B, const Pose& pb) {
