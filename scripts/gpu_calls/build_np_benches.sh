@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Build bench_narrow_phase_kk of several commits for CUDA (sm_90) on this CPU machine, for call_np.sh:
+#   bash scripts/gpu_calls/build_np_benches.sh [COMMIT...]   (default: call_np.sh's NP_COMMITS)
+# -> .carry/np/bench-COMMIT, and the Kokkos libraries they link in .carry/np/lib. They link the CUDA
+# Kokkos that scripts/pack_cuda_deps.sh built under /tmp/polyhedron-cache (the one whose inputs match
+# deps.lock + patches; unpacked from .carry/polyhedron-deps-cuda-built.tar.xz if missing). ~30 s each.
+set -euo pipefail
+REPO="$(cd "$(dirname "$0")/../.." && pwd)"
+want="$(cat "$REPO/scripts/deps.lock" "$REPO"/patches/*.patch | sha256sum | cut -d' ' -f1)"
+D=""
+for d in /tmp/polyhedron-cache/deps-cuda-*; do
+  [[ "$(cat "$d/PREBUILT_INPUTS" 2>/dev/null)" == "$want" ]] && D=$d
+done
+if [[ -z "$D" ]]; then
+  mkdir -p /tmp/polyhedron-cache && tar -xJf "$REPO/.carry/polyhedron-deps-cuda-built.tar.xz" -C /tmp/polyhedron-cache
+  for d in /tmp/polyhedron-cache/deps-cuda-*; do [[ "$(cat "$d/PREBUILT_INPUTS" 2>/dev/null)" == "$want" ]] && D=$d; done
+fi
+[[ -n "$D" ]] || { echo "build_np_benches: no CUDA deps build matching deps.lock + patches" >&2; exit 1; }
+commits=("$@")
+[[ ${#commits[@]} -gt 0 ]] || read -r -a commits <<< "$(grep -o 'NP_COMMITS:-[^}]*' "$REPO/scripts/gpu_calls/call_np.sh" | cut -d- -f2)"
+mkdir -p "$REPO/.carry/np/lib" && cp -a "$D"/install/lib/libkokkos*.so* "$REPO/.carry/np/lib/"
+W=$(mktemp -d)
+for c in "${commits[@]}"; do
+  [[ -x "$REPO/.carry/np/bench-$c" ]] && { echo "$c: already built"; continue; }
+  mkdir -p "$W/src-$c" && git -C "$REPO" archive "$c" | tar -x -C "$W/src-$c"
+  cmake -S "$W/src-$c/bench/narrow_phase_kk" -B "$W/b-$c" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_COMPILER="$D/src/lammps/lib/kokkos/bin/nvcc_wrapper" -DKokkos_DIR="$D/install/lib/cmake/Kokkos" \
+    -DBENCH_RESOURCE_USAGE=ON > "$W/conf-$c.txt" 2>&1 && cmake --build "$W/b-$c" > "$W/build-$c.txt" 2>&1 ||
+    { echo "$c: build failed"; tail -20 "$W/conf-$c.txt" "$W/build-$c.txt"; exit 1; }
+  cp "$W/b-$c/bench_narrow_phase_kk" "$REPO/.carry/np/bench-$c" && echo "$c: built"
+done
+rm -rf "$W"
