@@ -95,7 +95,7 @@ if [[ -f "$WORK/failed" ]]; then
   exit 1
 fi
 # No device function of ours may be outlined (a .func in the PTX): nvcc outlined overlap_pieces_cached
-# in sessions 12-15, the likely cause of a 3.3x slower fused convex pair kernel on an H200
+# in sessions 12-15 (suspected of, but measured in session 18 not to be, the cause of a 3.3x slower pair kernel on a GPU)
 # (src/polyhedron_core/config.h, PCORE_ENTRY_FN). Kokkos's and CUDA's own .func (e.g. printf) are fine.
 funcs=$(grep -h -E '^\.((visible|weak) \.)?func' "$WORK"/keep/*.ptx 2>/dev/null | grep -o -E '_Z[A-Za-z0-9_]+' | sort -u || true)
 # ours: a function of namespace pcore or LAMMPS_NS (Kokkos's exec_range of one of our functors is

@@ -8,7 +8,9 @@
 # Default OLDS: 18ab2a5 (the fast reference), 1ee4398 (edge kernel alone), 2ae0433 (clipper
 # restrictions alone), 82a9b71 (both merged), 1d2d4c4 (kernel pass 4 and the split kernel; the last
 # layout-2 commit measured here).
-# Needs .carry/ab-C for each C (c=...; mkdir -p .carry/ab-$c && git archive $c | tar -x -C .carry/ab-$c).
+# Needs .carry/ab-C for each C (c=...; mkdir -p .carry/ab-$c && git archive $c | tar -x -C .carry/ab-$c);
+# .carry/plugins/C/polyhedronplugin.so (built here for CUDA: scripts/gpu_calls/build_cuda_plugin.sh C)
+# replaces the build of C on the device.
 cd "$(dirname "$0")/../.." || exit 1
 CALL=s18
 DEADLINE=${DEADLINE:-470}
@@ -22,6 +24,11 @@ echo "deps rc=$? at ${SECONDS}s"
 # 18ab2a5 first, alone (it settles the bed), then the others side by side while it settles
 build_old() {
   [[ -f build/ab-$1/plugin/polyhedronplugin.so ]] && return
+  # a plugin built for CUDA on the CPU machine (against the same prebuilt dependencies, same paths)
+  if [[ -f .carry/plugins/$1/polyhedronplugin.so ]]; then
+    mkdir -p build/ab-$1/plugin && cp .carry/plugins/$1/polyhedronplugin.so build/ab-$1/plugin/ &&
+      echo "ab $1: prebuilt plugin" && return
+  fi
   AB_SRC=.carry/ab-$1 AB_BUILD=build/ab-$1 OUT="$L/ab-$1" timeout "$(left 150)" bash scripts/gpu_ab.sh build
 }
 build_old 18ab2a5

@@ -19,8 +19,9 @@
 // CUDA: the geometry entry points the pair kernels call are forced inline. In sessions 12-15 nvcc
 // outlined overlap_pieces_cached<kPathEdgeFirst, false> (called from the convex and the compound
 // kernels): a real call per pair, its arguments and the caller's live values through local memory,
-// without the caller's constants (max_out, stride). The likely cause of a 3.3x slower fused convex
-// kernel on an H200 (docs/dev/kokkos.md; the fix is not yet measured on a GPU).
+// without the caller's constants (max_out, stride). Suspected of a 3.3x slower fused convex kernel on
+// an H200; measured in session 18 (H100): not the cause, the rate did not change (docs/dev/kokkos.md).
+// Kept: a call per pair cannot help either.
 // scripts/check_cuda_compile.sh fails when nvcc outlines a pcore function or a kernel member again.
 #if defined(__CUDACC__) && defined(KOKKOS_FORCEINLINE_FUNCTION)
 #define PCORE_ENTRY_FN KOKKOS_FORCEINLINE_FUNCTION

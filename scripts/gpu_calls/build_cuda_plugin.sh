@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Build the CUDA plugin of a commit on this CPU machine, for call_s18.sh (its build on the device then
+# costs nothing):  bash scripts/gpu_calls/build_cuda_plugin.sh COMMIT   -> .carry/plugins/COMMIT/
+# Against the prebuilt CUDA dependencies under /tmp/polyhedron-cache (the ones whose inputs match
+# deps.lock + patches; the device unpacks the same pack to the same path, so the plugin's paths hold
+# there). Every source goes through nvcc_wrapper: ~25 min on 2 cores.
+set -euo pipefail
+REPO="$(cd "$(dirname "$0")/../.." && pwd)"
+c=${1:?commit}
+want="$(cat "$REPO/scripts/deps.lock" "$REPO"/patches/*.patch | sha256sum | cut -d' ' -f1)"
+D=""
+for d in /tmp/polyhedron-cache/deps-cuda-*; do [[ "$(cat "$d/PREBUILT_INPUTS" 2>/dev/null)" == "$want" ]] && D=$d; done
+if [[ -z "$D" ]]; then
+  mkdir -p /tmp/polyhedron-cache && tar -xJf "$REPO/.carry/polyhedron-deps-cuda-built.tar.xz" -C /tmp/polyhedron-cache
+  for d in /tmp/polyhedron-cache/deps-cuda-*; do [[ "$(cat "$d/PREBUILT_INPUTS" 2>/dev/null)" == "$want" ]] && D=$d; done
+fi
+[[ -n "$D" ]] || { echo "build_cuda_plugin: no CUDA deps build matching deps.lock + patches" >&2; exit 1; }
+W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
+git -C "$REPO" archive "$c" | tar -x -C "$W"
+cmake -S "$W" -B "$W/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$D/src/lammps/lib/kokkos/bin/nvcc_wrapper" \
+  -DPOLYHEDRON_DEPS_DIR="$D" -DPOLYHEDRON_WITH_CGAL=OFF -DPOLYHEDRON_WITH_BENCH=OFF -DPOLYHEDRON_REQUIRE_GTEST=OFF > "$W/configure.txt" 2>&1 ||
+  { tail -20 "$W/configure.txt"; exit 1; }
+cmake --build "$W/build" -j "$(nproc)" --target polyhedronplugin > "$W/build.txt" 2>&1 || { tail -30 "$W/build.txt"; exit 1; }
+mkdir -p "$REPO/.carry/plugins/$c" && cp "$W/build/plugin/polyhedronplugin.so" "$REPO/.carry/plugins/$c/"
+echo "build_cuda_plugin: $c -> .carry/plugins/$c/polyhedronplugin.so ($(du -h "$REPO/.carry/plugins/$c/polyhedronplugin.so" | cut -f1))"
