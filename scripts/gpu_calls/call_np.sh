@@ -11,7 +11,7 @@
 # divergence (threads per instruction), local memory.
 # cecb54e is this code's GPU kernel (the same SASS as da7b203's convex kernel, plus the clip kernel).
 cd "$(dirname "$0")/../.." || exit 1
-CALL=np
+CALL=np_bisect
 DEADLINE=${DEADLINE:-200}
 source scripts/gpu_calls/common.sh
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv,noheader
