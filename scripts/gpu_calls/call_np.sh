@@ -16,12 +16,14 @@ DEADLINE=${DEADLINE:-200}
 source scripts/gpu_calls/common.sh
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv,noheader
 export LD_LIBRARY_PATH="$PWD/.carry/np/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+B=/tmp/np_bench; mkdir -p $B
+for x in .carry/np/bench-*.xz; do b=$(basename "$x" .xz); xz -dc "$x" > $B/$b && chmod +x $B/$b; done
 NP_COMMITS=${NP_COMMITS:-18ab2a5 2ae0433 1ee4398 fbab1fa 13d0e06 b8e351e 65e8327 464b66c fee4374 cecb54e}
 for rep in 1 2; do
   for c in $NP_COMMITS; do
     [[ $(left 15) -gt 0 ]] || break 2
     mkdir -p "$L/np-$c-$rep"
-    timeout "$(left 5)" .carry/np/bench-$c --out "$L/np-$c-$rep" --cases cube:cube,sphenome:sphenome \
+    timeout "$(left 5)" $B/bench-$c --out "$L/np-$c-$rep" --cases cube:cube,sphenome:sphenome \
       --sets touching,rejected --repeats 5 --host-repeats 1 > "$L/np-$c-$rep/run.txt" 2>&1
     echo "== $c round $rep rc=$? at ${SECONDS}s"
     grep -E "device .* pairs/s" "$L/np-$c-$rep/run.txt" | awk '{print "  " $1 $2 $3, $4, $5, $8, $9}'
@@ -34,7 +36,7 @@ for ck in $([[ $(command -v ncu) ]] && echo ${NP_NCU-18ab2a5:2 1ee4398:2 cecb54e
   timeout "$(left 5)" ncu --kernel-name-base demangled --kernel-name "regex:NarrowPhase<[^>]*$k>" --launch-count 1 \
     --section LaunchStats --section Occupancy --section SpeedOfLight --section WarpStateStats \
     --section InstructionStats --section SourceCounters --section MemoryWorkloadAnalysis \
-    .carry/np/bench-$c --out "$L/ncu-$c-$k" --cases cube:cube --sets touching --repeats 1 --host-repeats 1 \
+    $B/bench-$c --out "$L/ncu-$c-$k" --cases cube:cube --sets touching --repeats 1 --host-repeats 1 \
     > "$L/ncu-$c-$k.txt" 2>&1
   echo "== ncu $c kernel $k rc=$? at ${SECONDS}s"
   grep -E "Duration|Executed Ipc A|Warp Cycles Per Issued|No Instruction|Avg. Active Threads Per Warp|Branch Efficiency|Local|Registers Per|Achieved Occupancy|Executed Instructions  " \

@@ -9,7 +9,7 @@
 # restrictions alone), 82a9b71 (both merged), 1d2d4c4 (kernel pass 4 and the split kernel; the last
 # layout-2 commit measured here).
 # Needs .carry/ab-C for each C (c=...; mkdir -p .carry/ab-$c && git archive $c | tar -x -C .carry/ab-$c);
-# .carry/plugins/C/polyhedronplugin.so (built here for CUDA: scripts/gpu_calls/build_cuda_plugin.sh C)
+# .carry/plugins/C/polyhedronplugin.so.xz (built here for CUDA: scripts/gpu_calls/build_cuda_plugin.sh C)
 # replaces the build of C on the device.
 cd "$(dirname "$0")/../.." || exit 1
 CALL=s18
@@ -19,14 +19,14 @@ nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader
 r=0.0043301270189221933 old=.carry/ab-18ab2a5
 KK=${S18_KK:-$KK} NX=${NX:-50} NZ=${NZ:-40} SETTLE=${SETTLE:-20000} MEASURE=${MEASURE:-1000}
 OLDS=${OLDS-18ab2a5 1ee4398 2ae0433 82a9b71 1d2d4c4}
-GPU_DEPS_ONLY=1 OUT="$L/deps" timeout "$(left 300)" bash scripts/gpu_build_and_test.sh > "$L/deps.txt" 2>&1
+GPU_DEPS_ONLY=1 OUT="$L/deps" timeout "$(left 200)" bash scripts/gpu_build_and_test.sh > "$L/deps.txt" 2>&1
 echo "deps rc=$? at ${SECONDS}s"
 # 18ab2a5 first, alone (it settles the bed), then the others side by side while it settles
 build_old() {
   [[ -f build/ab-$1/plugin/polyhedronplugin.so ]] && return
   # a plugin built for CUDA on the CPU machine (against the same prebuilt dependencies, same paths)
-  if [[ -f .carry/plugins/$1/polyhedronplugin.so ]]; then
-    mkdir -p build/ab-$1/plugin && cp .carry/plugins/$1/polyhedronplugin.so build/ab-$1/plugin/ &&
+  if [[ -f .carry/plugins/$1/polyhedronplugin.so.xz ]]; then
+    mkdir -p build/ab-$1/plugin && xz -dc .carry/plugins/$1/polyhedronplugin.so.xz > build/ab-$1/plugin/polyhedronplugin.so &&
       echo "ab $1: prebuilt plugin" && return
   fi
   AB_SRC=.carry/ab-$1 AB_BUILD=build/ab-$1 OUT="$L/ab-$1" timeout "$(left 150)" bash scripts/gpu_ab.sh build
