@@ -5,7 +5,7 @@
 # the commit before that change (scripts/gpu_ab.sh's "base"), alternating on the same restart:
 #   mkdir -p .carry/ab-base && git archive 4b26b7a | tar -x -C .carry/ab-base   # classify as in session 12
 cd "$(dirname "$0")/../.." || exit 1
-export CTEST_REGEX="${CTEST_REGEX:-kokkos_pair_bed_kk$|kokkos_pair_bed_cpu|kokkos_pair_warm_same|kokkos_wall_box|kokkos_pair_column|kokkos_tile_periodic_bed}"
+export CTEST_REGEX="${CTEST_REGEX:-kokkos_pair_bed_kk$|kokkos_pair_bed_cpu|kokkos_pair_warm_restart_same|kokkos_wall_box|kokkos_pair_column|kokkos_tile_periodic_bed}"
 # LIMIT: the call's time limit in s (less when the budget is nearly spent); the phases scale with it
 LIMIT=${LIMIT:-575}
 export DEADLINE=${DEADLINE:-$((LIMIT - 215))} AB_UNTIL=${AB_UNTIL:-$((LIMIT - 175))} AB_END=${AB_END:-$((LIMIT - 145))} NAME=${NAME:-s13}
