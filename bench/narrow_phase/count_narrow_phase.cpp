@@ -6,7 +6,8 @@
 // filled by an uninstrumented pass; convex shapes only), warm (overlap_pieces_cached with warm caches,
 // overlap_warm.h, on the touching pairs moved by a settled-bed step, 1e-9 L and 1e-9 rad, after an
 // uninstrumented pass at the original poses built the caches), cold (the same loop and poses
-// through overlap_pieces_cached without warm caches: warm's baseline). Seeds as bench_narrow_phase for the same pair index
+// through overlap_pieces_cached without warm caches: warm's baseline), clip (overlap_convex_path with the
+// clipper alone, kPathClipOnly, on the touching pairs; convex shapes only: the GPU A/B path). Seeds as bench_narrow_phase for the same pair index
 // (argument 5, default 0 = the first combination, cube x cube). Divide Ir by the pair count.
 #include <cstdio>
 #include <cstdlib>
@@ -31,7 +32,7 @@ volatile double g_sink = 0.0;
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s A B full|volume|rejected|cached|warm|cold [pairs] [combination index]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s A B full|volume|rejected|cached|warm|cold|clip [pairs] [combination index]\n", argv[0]);
     return 2;
   }
   const Shape A = make_builtin(argv[1], 0.125), B = make_builtin(argv[2], 0.125);
@@ -58,6 +59,9 @@ int main(int argc, char** argv) {
   else if (cached)
     for (size_t i = 0; i < poses.size(); ++i)
       s += overlap_convex_cached(A.piece[0], poses[i].a, B.piece[0], poses[i].b, cache[i]).volume;
+  else if (mode == "clip")
+    for (const auto& p : poses)
+      s += overlap_convex_path<detail::kPathClipOnly>(A.piece[0], p.a, B.piece[0], p.b).volume;
   else if (mode == "volume")
     for (const auto& p : poses) s += overlap_volume_shape(A, p.a, B, p.b);
   else
