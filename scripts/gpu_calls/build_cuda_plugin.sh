@@ -8,14 +8,9 @@
 set -euo pipefail
 REPO="$(cd "$(dirname "$0")/../.." && pwd)"
 c=${1:?commit}
-want="$(cat "$REPO/scripts/deps.lock" "$REPO"/patches/*.patch | sha256sum | cut -d' ' -f1)"
 D=""
-for d in /tmp/polyhedron-cache/deps-cuda-*; do [[ "$(cat "$d/PREBUILT_INPUTS" 2>/dev/null)" == "$want" ]] && D=$d; done
-if [[ -z "$D" ]]; then
-  mkdir -p /tmp/polyhedron-cache && tar -xJf "$REPO/.carry/polyhedron-deps-cuda-built.tar.xz" -C /tmp/polyhedron-cache
-  for d in /tmp/polyhedron-cache/deps-cuda-*; do [[ "$(cat "$d/PREBUILT_INPUTS" 2>/dev/null)" == "$want" ]] && D=$d; done
-fi
-[[ -n "$D" ]] || { echo "build_cuda_plugin: no CUDA deps build matching deps.lock + patches" >&2; exit 1; }
+source "$REPO/scripts/gpu_calls/cuda_deps_here.sh"
+cuda_deps_here
 W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
 git -C "$REPO" archive "$c" | tar -x -C "$W"
 cmake -S "$W" -B "$W/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$D/src/lammps/lib/kokkos/bin/nvcc_wrapper" \

@@ -6,16 +6,9 @@
 # deps.lock + patches; unpacked from .carry/polyhedron-deps-cuda-built.tar.xz if missing). ~30 s each.
 set -euo pipefail
 REPO="$(cd "$(dirname "$0")/../.." && pwd)"
-want="$(cat "$REPO/scripts/deps.lock" "$REPO"/patches/*.patch | sha256sum | cut -d' ' -f1)"
 D=""
-for d in /tmp/polyhedron-cache/deps-cuda-*; do
-  [[ "$(cat "$d/PREBUILT_INPUTS" 2>/dev/null)" == "$want" ]] && D=$d
-done
-if [[ -z "$D" ]]; then
-  mkdir -p /tmp/polyhedron-cache && tar -xJf "$REPO/.carry/polyhedron-deps-cuda-built.tar.xz" -C /tmp/polyhedron-cache
-  for d in /tmp/polyhedron-cache/deps-cuda-*; do [[ "$(cat "$d/PREBUILT_INPUTS" 2>/dev/null)" == "$want" ]] && D=$d; done
-fi
-[[ -n "$D" ]] || { echo "build_np_benches: no CUDA deps build matching deps.lock + patches" >&2; exit 1; }
+source "$REPO/scripts/gpu_calls/cuda_deps_here.sh"
+cuda_deps_here
 commits=("$@")
 [[ ${#commits[@]} -gt 0 ]] || read -r -a commits <<< "$(grep -o 'NP_COMMITS:-[^}]*' "$REPO/scripts/gpu_calls/call_np.sh" | cut -d- -f2)"
 mkdir -p "$REPO/.carry/np/lib" && cp -a "$D"/install/lib/libkokkos*.so* "$REPO/.carry/np/lib/"
