@@ -20,8 +20,8 @@ else
 fi
 if [[ ${1:-} == --bisect ]]; then
   shift; set -- ab-18ab2a5 "$@"
-  read -r -a np <<< "$(grep -o 'NP_COMMITS:-[^}]*' scripts/gpu_calls/call_np.sh | cut -d- -f2)"
-  read -r -a olds <<< "$(grep -o 'OLDS=${OLDS-[^}]*' scripts/gpu_calls/call_s18.sh | cut -d- -f2)"
+  read -r -a np <<< "$(sed -n 's/.*NP_COMMITS:-\([^}]*\)}.*/\1/p' scripts/gpu_calls/call_np.sh)"
+  read -r -a olds <<< "$(sed -n 's/^OLDS=${OLDS-\([^}]*\)}.*/\1/p' scripts/gpu_calls/call_s18.sh)"
   for c in "${np[@]}"; do [[ -f .carry/np/bench-$c.xz ]] || { echo "missing .carry/np/bench-$c.xz: bash scripts/gpu_calls/build_np_benches.sh"; rc=1; }; done
   [[ -f .carry/np/lib/libkokkoscore.so.3.4 ]] || { echo "missing .carry/np/lib: bash scripts/gpu_calls/build_np_benches.sh"; rc=1; }
   for c in "${olds[@]}"; do
