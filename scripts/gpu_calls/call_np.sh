@@ -28,7 +28,8 @@ for rep in 1 2; do
     timeout "$(left 5)" $B/bench-$c --out "$L/np-$c-$rep" --cases cube:cube,sphenome:sphenome \
       --sets touching,rejected --repeats 5 --host-repeats 1 > "$L/np-$c-$rep/run.txt" 2>&1
     echo "== $c round $rep rc=$? at ${SECONDS}s"
-    grep -E "device .* pairs/s" "$L/np-$c-$rep/run.txt" | awk '{print "  " $1 $2 $3, $4, $5, $8, $9}'
+    # the reply shows the convex and clip rows (the full tables come back in the files)
+    grep -E "device .* pairs/s" "$L/np-$c-$rep/run.txt" | awk '$5 == "convex" || $5 == "clip" {print "  " $1 "x" $3, $4, $5, $9}'
   done
 done
 for ck in $([[ $(command -v ncu) ]] && echo ${NP_NCU-18ab2a5:2 1ee4398:2 cecb54e:2 cecb54e:4}); do
