@@ -20,7 +20,7 @@ CALL=s15
 DEADLINE=${DEADLINE:-540}
 source scripts/gpu_calls/common.sh
 nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
-r=0.0043301270189221933 old=.carry/ab-18ab2a5
+r=0.0043301270189221933
 # (a CPU smoke test of this script: S15_KK="-k on t 1 -sf kk -pk kokkos neigh half newton off" KK_ARGS=
 #  (the same) NX=8 NZ=4 SETTLE=200 MEASURE=50, with the build/ab-* plugins built beforehand)
 KK=${S15_KK:-$KK} NX=${NX:-50} NZ=${NZ:-40} SETTLE=${SETTLE:-20000} MEASURE=${MEASURE:-1000}
@@ -44,10 +44,6 @@ if [[ ! -f build/polyhedron/plugin/polyhedronplugin.so ]]; then
   grep -E "Test +#|tests passed" "$L/build/ctest-kokkos.txt" 2>/dev/null
 fi
 touch "$L/build-done"
-lmp_with() {  # lmp_with BUILD LOG ARGS...: this repository's LAMMPS with that build's plugin
-  local b=$1 log=$2; shift 2
-  POLYHEDRON_BUILD_DIR=$b timeout "$(left 15)" bin/lmp -log none $KK "$@" > "$log" 2>&1
-}
 # (this tree first: its figures matter most if the deadline cuts the call)
 # 1. this tree's bed and variants
 [[ -f /tmp/new.restart || $(left ${S15_SETTLE_MIN:-150}) -le 0 ]] || {
@@ -69,16 +65,11 @@ done
 [[ ${#pids[@]} -gt 0 ]] && wait "${pids[@]}"   # (a bare wait would also wait for common.sh's tee)
 echo "old plugins built at ${SECONDS}s"
 # 2. the old trees on a layout-2 bed settled by 18ab2a5 (its own decks: the old pair_style syntax)
-[[ -f /tmp/old.restart || " $OLDS " != *" 18ab2a5 "* || $(left 100) -le 0 ]] || { lmp_with build/ab-18ab2a5 "$L/settle-old.txt" -in $old/bench/bed_cpu/in.settle_polyhedra \
-  -var shape cube -var radius $r -var nx $NX -var nz $NZ -var settle $SETTLE -var out /tmp/old.restart
-  rate "settle 18ab2a5" "$L/settle-old.txt"; }
+[[ " $OLDS " != *" 18ab2a5 "* || $(left 100) -le 0 ]] || settle_old
 for rep in $([[ ${SKIP_OLD:-0} == 1 ]] || echo 1 2); do
   for c in $OLDS; do
     [[ -f /tmp/old.restart && $(left 40) -gt 0 ]] || break 2
-    lmp_with build/ab-$c "$L/old-$c-$rep.txt" -in $old/bench/bed_cpu/in.measure_polyhedra -var in /tmp/old.restart \
-      -var radius $r -var measure $MEASURE
-    rate "measure cube $c" "$L/old-$c-$rep.txt"
-    [[ $rep == 1 ]] && grep -E "^(Pair|Modify) |^BED_STATE" "$L/old-$c-$rep.txt" | sed "s/^/  $c: /"
+    measure_old "$c" "$rep"
   done
 done
 # 3. the spheres baseline on the same card, with the time left

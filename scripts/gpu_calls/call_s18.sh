@@ -16,7 +16,7 @@ CALL=s18
 DEADLINE=${DEADLINE:-470}
 source scripts/gpu_calls/common.sh
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader
-r=0.0043301270189221933 old=.carry/ab-18ab2a5
+r=0.0043301270189221933
 KK=${S18_KK:-$KK} NX=${NX:-50} NZ=${NZ:-40} SETTLE=${SETTLE:-20000} MEASURE=${MEASURE:-1000}
 OLDS=${OLDS-18ab2a5 1ee4398 2ae0433 82a9b71 1d2d4c4}
 GPU_DEPS_ONLY=1 OUT="$L/deps" timeout "$(left 200)" bash scripts/gpu_build_and_test.sh > "$L/deps.txt" 2>&1
@@ -35,23 +35,13 @@ build_old 18ab2a5
 echo "18ab2a5 built at ${SECONDS}s"
 pids=()
 for c in $OLDS; do [[ $c == 18ab2a5 ]] || { build_old "$c" & pids+=($!); }; done
-lmp_with() {  # lmp_with BUILD LOG ARGS...: this repository's LAMMPS with that build's plugin
-  local b=$1 log=$2; shift 2
-  POLYHEDRON_BUILD_DIR=$b timeout "$(left 15)" bin/lmp -log none $KK "$@" > "$log" 2>&1
-}
-[[ -f /tmp/old.restart ]] || { lmp_with build/ab-18ab2a5 "$L/settle-old.txt" -in $old/bench/bed_cpu/in.settle_polyhedra \
-  -var shape cube -var radius $r -var nx $NX -var nz $NZ -var settle $SETTLE -var out /tmp/old.restart.part &&
-  mv /tmp/old.restart.part /tmp/old.restart
-  rate "settle 18ab2a5" "$L/settle-old.txt"; }
+settle_old
 [[ ${#pids[@]} -gt 0 ]] && wait "${pids[@]}"
 echo "old plugins built at ${SECONDS}s"
 for rep in 1 2; do
   for c in $OLDS; do
     [[ -f /tmp/old.restart && -f build/ab-$c/plugin/polyhedronplugin.so && $(left 25) -gt 0 ]] || continue
-    lmp_with build/ab-$c "$L/old-$c-$rep.txt" -in $old/bench/bed_cpu/in.measure_polyhedra -var in /tmp/old.restart \
-      -var radius $r -var measure $MEASURE
-    rate "measure cube $c" "$L/old-$c-$rep.txt"
-    [[ $rep == 1 ]] && grep -E "^(Pair|Modify) |^BED_STATE|^ERROR" "$L/old-$c-$rep.txt" | sed "s/^/  $c: /"
+    measure_old "$c" "$rep"
   done
 done
 echo "s18 done at ${SECONDS}s"

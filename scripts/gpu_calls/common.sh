@@ -31,3 +31,28 @@ narrow() {
 need_plugin() {
   [[ -f build/polyhedron/plugin/polyhedronplugin.so ]] || { echo "no plugin: run call_s15.sh first"; exit 1; }
 }
+
+# The A/B runs of other commits' plugins on one cube bed (call_s15.sh, call_s18.sh). They read r (the
+# cube radius), NX NZ SETTLE MEASURE, and the decks of 18ab2a5 (.carry/ab-18ab2a5: its beds are history
+# layout 2, the old pair_style syntax).
+# lmp_with BUILD LOG ARGS...: this repository's LAMMPS with that build's plugin
+lmp_with() {
+  local b=$1 log=$2; shift 2
+  POLYHEDRON_BUILD_DIR=$b timeout "$(left 15)" bin/lmp -log none $KK "$@" > "$log" 2>&1
+}
+# settle_old: the bed settled by 18ab2a5's plugin -> /tmp/old.restart (a warm machine keeps it)
+settle_old() {
+  [[ -f /tmp/old.restart ]] && return
+  lmp_with build/ab-18ab2a5 "$L/settle-old.txt" -in .carry/ab-18ab2a5/bench/bed_cpu/in.settle_polyhedra -var shape cube \
+    -var radius "$r" -var nx "$NX" -var nz "$NZ" -var settle "$SETTLE" -var out /tmp/old.restart.part &&
+    mv /tmp/old.restart.part /tmp/old.restart
+  rate "settle 18ab2a5" "$L/settle-old.txt"
+}
+# measure_old C REP: one measure run of build/ab-C's plugin on /tmp/old.restart (timings of the first
+# round also printed)
+measure_old() {
+  lmp_with "build/ab-$1" "$L/old-$1-$2.txt" -in .carry/ab-18ab2a5/bench/bed_cpu/in.measure_polyhedra -var in /tmp/old.restart \
+    -var radius "$r" -var measure "$MEASURE"
+  rate "measure cube $1" "$L/old-$1-$2.txt"
+  [[ $2 == 1 ]] && grep -E "^(Pair|Modify) |^BED_STATE|^ERROR" "$L/old-$1-$2.txt" | sed "s/^/  $1: /"
+}
