@@ -19,7 +19,7 @@ nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader
 r=0.0043301270189221933
 KK=${S18_KK:-$KK} NX=${NX:-50} NZ=${NZ:-40} SETTLE=${SETTLE:-20000} MEASURE=${MEASURE:-1000}
 OLDS=${OLDS-18ab2a5 1ee4398 2ae0433 82a9b71 1d2d4c4}
-GPU_DEPS_ONLY=1 OUT="$L/deps" timeout "$(left 200)" bash scripts/gpu_build_and_test.sh > "$L/deps.txt" 2>&1
+GPU_DEPS_ONLY=1 OUT="$L/deps" timeout 120 bash scripts/gpu_build_and_test.sh > "$L/deps.txt" 2>&1
 echo "deps rc=$? at ${SECONDS}s"
 # 18ab2a5 first, alone (it settles the bed), then the others side by side while it settles
 build_old() {
